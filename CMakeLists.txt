@@ -1,0 +1,71 @@
+cmake_minimum_required(VERSION 3.20)
+project(LinkFEM VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+option(LINKFEM_NATIVE "Optimise for this machine's CPU (-march=native)" ON)
+option(LINKFEM_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(LINKFEM_TESTS "Build the test suite" ON)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+if(LINKFEM_NATIVE AND CMAKE_BUILD_TYPE STREQUAL "Release")
+  add_compile_options(-march=native)
+endif()
+if(LINKFEM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PETSC REQUIRED IMPORTED_TARGET petsc)
+find_package(MPI REQUIRED COMPONENTS C CXX)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_path(METIS_INCLUDE_DIR metis.h REQUIRED)
+find_library(METIS_LIBRARY metis REQUIRED)
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5-openmpi)
+
+# Rooms of the core. Each is an OBJECT library so that tests of one room do not
+# need the others to compile; all of them together form liblinkfem.so (a shared
+# library, so self-registering elements and materials are never dropped).
+function(linkfem_room name)
+  file(GLOB srcs CONFIGURE_DEPENDS ${ARGN})
+  list(FILTER srcs EXCLUDE REGEX ".*/main\\.cpp$")
+  add_library(${name} OBJECT ${srcs})
+  target_include_directories(${name} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+    $<INSTALL_INTERFACE:include/linkfem>)
+  target_link_libraries(${name} PUBLIC Eigen3::Eigen PkgConfig::PETSC MPI::MPI_CXX PkgConfig::HDF5)
+  target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${METIS_INCLUDE_DIR}>)
+endfunction()
+
+linkfem_room(lf_util src/util/*.cpp src/deck/*.cpp)
+linkfem_room(lf_packing src/packing/*.cpp)
+target_link_libraries(lf_packing PUBLIC lf_util)
+linkfem_room(lf_core src/registry/*.cpp src/model/*.cpp src/fem/*.cpp src/analysis/*.cpp
+             src/output/*.cpp src/app/*.cpp elements/*.cpp materials/*.cpp)
+target_link_libraries(lf_core PUBLIC lf_util lf_packing)
+
+add_library(linkfem SHARED $<TARGET_OBJECTS:lf_util> $<TARGET_OBJECTS:lf_packing> $<TARGET_OBJECTS:lf_core>)
+target_include_directories(linkfem PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:include/linkfem>)
+target_link_libraries(linkfem PUBLIC Eigen3::Eigen PkgConfig::PETSC MPI::MPI_CXX PkgConfig::HDF5
+                      ${METIS_LIBRARY} ${CMAKE_DL_LIBS})
+target_compile_definitions(linkfem PUBLIC LINKFEM_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(lf_core PUBLIC LINKFEM_VERSION="${PROJECT_VERSION}")
+set_target_properties(linkfem PROPERTIES VERSION ${PROJECT_VERSION})
+
+add_executable(linkfem_cli src/main.cpp)
+set_target_properties(linkfem_cli PROPERTIES OUTPUT_NAME linkfem)
+target_link_libraries(linkfem_cli PRIVATE linkfem)
+
+if(LINKFEM_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

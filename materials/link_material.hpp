@@ -1,0 +1,49 @@
+#pragma once
+/// The link material interface (MODEL.md §1, §5): link strain ε = u_c / L (4) in
+/// the local frame {N, S1, S2} and the link's history in; stress σ and tangent out.
+/// A material never sees an element or a node. Materials are const: history
+/// lives in arrays owned by the framework (committed / trial, STYLE.md §5).
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace linkfem {
+
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
+
+/// What a material may know about the link it sits on.
+struct LinkInfo {
+  double length = 0;  ///< L, centre-to-centre
+  double area = 0;    ///< facet area A
+};
+
+enum class TangentKind { Consistent, Secant, Elastic };
+
+class LinkMaterial {
+ public:
+  virtual ~LinkMaterial() = default;
+
+  /// Names of the per-link history variables, in storage order (empty: none).
+  /// Output, HDF5 and restart handle them by these names.
+  virtual std::vector<std::string> history_names() const { return {}; }
+  size_t history_size() const { return history_names().size(); }
+
+  /// Initial values of the history variables (default all zero).
+  virtual void init_history(double* h) const;
+
+  /// Stress update. `committed` is the history after the last converged step
+  /// (read only); `trial` receives the history for this strain. Returns false
+  /// if the state is inadmissible (the solver then cuts the step).
+  /// Units: ε dimensionless, σ and tangent in the units of k_N.
+  virtual bool evaluate(const Vec3& eps, const double* committed, double* trial, const LinkInfo& link,
+                        TangentKind kind, Vec3& sigma, Mat3& tangent) const = 0;
+
+  /// Elastic stiffness D = diag(k_N, k_S, k_S) (12)–(13), or its analogue.
+  virtual Mat3 elastic_stiffness() const = 0;
+
+  /// Dissipation-free elastic material? (the homogenization requires it)
+  virtual bool is_linear() const { return false; }
+};
+
+}  // namespace linkfem

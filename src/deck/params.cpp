@@ -1,0 +1,1 @@
+#include "deck/params.hpp"

@@ -1,0 +1,50 @@
+#pragma once
+/// Registry of link materials keyed by their deck name. Built-in materials and
+/// plug-ins register the same way: one line at the end of the material's .cpp,
+///   LINKFEM_REGISTER_MATERIAL(LinkElastic, "LinkElastic");
+/// The class provides `static ParamSpec params();` and a constructor taking
+/// `const ParamValues&`. Duplicate names are an error.
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "deck/params.hpp"
+#include "materials/link_material.hpp"
+
+namespace linkfem {
+
+struct MaterialFactory {
+  std::string name;
+  std::string origin = "built-in";  ///< "built-in" or the plug-in path
+  std::function<ParamSpec()> params;
+  std::function<std::unique_ptr<LinkMaterial>(const ParamValues&)> make;
+
+  template <class M>
+  static MaterialFactory of(const std::string& name) {
+    return {name, "built-in", [] { return M::params(); },
+            [](const ParamValues& v) { return std::make_unique<M>(v); }};
+  }
+};
+
+class MaterialRegistry {
+ public:
+  static MaterialRegistry& instance();
+  /// Throws std::runtime_error on a duplicate name.
+  void add(MaterialFactory f);
+  const MaterialFactory* find(const std::string& name) const;
+  std::vector<std::string> names() const;
+
+ private:
+  std::map<std::string, MaterialFactory> factories_;
+};
+
+/// Used by the registration macro: adds, or prints the clash and exits.
+bool register_material_or_die(MaterialFactory f);
+
+}  // namespace linkfem
+
+#define LINKFEM_REGISTER_MATERIAL(Class, Name)                               \
+  static const bool linkfem_registered_material_##Class [[maybe_unused]] = \
+      ::linkfem::register_material_or_die(::linkfem::MaterialFactory::of<Class>(Name))
