@@ -97,6 +97,8 @@ class ParamValues {
   std::optional<long> id() const { return id_; }
   const std::string& type() const { return type_; }            ///< "" if none
   const std::vector<double>& positional() const { return positional_; }
+  /// "Material 1 (LinkElastic)": how messages name the record.
+  std::string record_name() const;
 
   // filled by parse_record
   struct Entry {
@@ -110,7 +112,8 @@ class ParamValues {
   std::optional<long> id_;
   std::string type_;
   std::vector<double> positional_;
-  std::map<std::string, Entry> entries_;
+  std::map<std::string, Entry> entries_;  ///< given or defaulted values
+  std::map<std::string, ParamType> types_;  ///< every declared name (absent ones too)
 
  private:
   const Entry& entry(const std::string& name) const;
