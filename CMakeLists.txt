@@ -13,7 +13,7 @@ option(LINKFEM_NATIVE "Optimise for this machine's CPU (-march=native)" ON)
 option(LINKFEM_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(LINKFEM_TESTS "Build the test suite" ON)
 
-add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-maybe-uninitialized)
 if(LINKFEM_NATIVE AND CMAKE_BUILD_TYPE STREQUAL "Release")
   add_compile_options(-march=native)
 endif()

@@ -4,6 +4,7 @@
 /// A material never sees an element or a node. Materials are const: history
 /// lives in arrays owned by the framework (committed / trial, STYLE.md §5).
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <string>
 #include <vector>
 

@@ -1,0 +1,61 @@
+#include "elements/periodic_link.hpp"
+
+namespace linkfem {
+
+Mat3x6 PeriodicLink::image_block(const Eigen::Vector3i& shift, const Vec3& cell) {
+  // (7)/(10): with s = k∘C, u' = u + Ex sx + Exy sy, v' = v + Ey sy + Eyz sz,
+  // w' = w + Ez sz + Ezx sx. Columns: Ex Ey Ez Eyz Ezx Exy.
+  const Vec3 s = shift.cast<double>().cwiseProduct(cell);
+  Mat3x6 te = Mat3x6::Zero();
+  te(0, 0) = s.x();
+  te(0, 5) = s.y();
+  te(1, 1) = s.y();
+  te(1, 3) = s.z();
+  te(2, 2) = s.z();
+  te(2, 4) = s.x();
+  return te;
+}
+
+PeriodicLink::PeriodicLink(ParticleLink link, const Eigen::Vector3i& shift, const Vec3& cell,
+                           Index control_node)
+    : link_(std::move(link)), shift_(shift), te_(image_block(shift, cell)), control_(control_node) {}
+
+std::array<Index, 3> PeriodicLink::nodes() const {
+  const auto n = link_.nodes();
+  return {n[0], n[1], control_};
+}
+
+Mat12x18 PeriodicLink::T() const {
+  Mat12x18 t = Mat12x18::Zero();
+  t.leftCols<12>().setIdentity();
+  t.block<3, 6>(6, 12) = te_;
+  return t;
+}
+
+Vec3 PeriodicLink::strain(const ElemVec& d) const {
+  Vec12 d12 = d.head<12>();
+  d12.segment<3>(6) += te_ * d.segment<6>(12);  // image translation (7)
+  return link_.strain12(d12);
+}
+
+ElemVec PeriodicLink::force(const Vec3& sigma) const {
+  const Vec12 f = link_.force12(sigma);
+  ElemVec out(18);
+  out.head<12>() = f;
+  out.tail<6>() = te_.transpose() * f.segment<3>(6);  // Tᵀ f
+  return out;
+}
+
+ElemMat PeriodicLink::stiffness(const Mat3& D) const {
+  const Mat12x18 t = T();
+  return t.transpose() * link_.stiffness12(D) * t;  // (11)
+}
+
+std::unique_ptr<LinkElement> PeriodicLink::make(const LinkSpec& s) {
+  return std::make_unique<PeriodicLink>(ParticleLink(s.i, s.j, s.branch, s.area), s.shift, s.cell,
+                                        s.control_node);
+}
+
+LINKFEM_REGISTER_ELEMENT(PeriodicLink, "PeriodicLink");
+
+}  // namespace linkfem

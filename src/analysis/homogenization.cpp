@@ -1,0 +1,126 @@
+#include "analysis/homogenization.hpp"
+
+#include <mpi.h>
+
+#include <stdexcept>
+
+#include "elements/particle_link.hpp"
+#include "fem/assembler.hpp"
+#include "fem/linear_solver.hpp"
+
+namespace linkfem {
+
+namespace {
+
+/// Row e of `v` (global), broadcast from its owner.
+double global_value(const Model& m, Vec v, PetscInt row) {
+  PetscInt lo, hi;
+  LF_PETSC(VecGetOwnershipRange(v, &lo, &hi));
+  double val = 0;
+  int owner = 0, mine = (row >= lo && row < hi) ? m.rank() : 0;
+  if (row >= lo && row < hi) LF_PETSC(VecGetValues(v, 1, &row, &val));
+  MPI_Allreduce(&mine, &owner, 1, MPI_INT, MPI_MAX, m.comm);
+  MPI_Bcast(&val, 1, MPI_DOUBLE, owner, m.comm);
+  return val;
+}
+
+}  // namespace
+
+HomogenizationResult homogenize(const Model& model) {
+  HomogenizationResult res;
+  auto tic = MPI_Wtime();
+  auto lap = [&](const std::string& phase) {
+    const double now = MPI_Wtime();
+    res.timings[phase] += now - tic;
+    tic = now;
+  };
+  HistoryStore history(model);
+  Assembler asm_(model, history);
+  PetscMat K = asm_.create_matrix();
+  PetscVec u = asm_.create_vector();
+  LF_PETSC(VecZeroEntries(u));
+  asm_.assemble(u, nullptr, K, TangentKind::Elastic);
+  lap("assembly");
+
+  // Affine bound (21) and the analytic estimate's Σ A L, from this rank's links.
+  Mat6 aff = Mat6::Zero();
+  double sal = 0;
+  for (const auto& l : model.links) {
+    const auto& pl = l.element->link();
+    aff += affine_contribution(pl.frame(), pl.area(), pl.length(), l.material->elastic_stiffness());
+    sal += pl.area() * pl.length();
+  }
+  MPI_Allreduce(MPI_IN_PLACE, aff.data(), 36, MPI_DOUBLE, MPI_SUM, model.comm);
+  MPI_Allreduce(MPI_IN_PLACE, &sal, 1, MPI_DOUBLE, MPI_SUM, model.comm);
+  res.D_affine = aff / model.volume;
+  res.sum_area_length = sal;
+  {
+    const Mat3 D0 = model.materials.begin()->second.material->elastic_stiffness();
+    res.analytic = analytic_estimate(D0(0, 0), D0(1, 1), sal / model.volume);
+  }
+
+  const Constraints cons = make_constraints(model, {0, 1, 2, 3, 4, 5}, K);
+  PetscMat Kc = constrained_copy(K, cons);
+  PetscMat P = stabilised_copy(model, K, Kc, cons, stabilization_from_options());
+  PetscKSP ksp = make_linear_solver(model, Kc, P, &res.solver);
+  LF_PETSC(KSPSetUp(ksp));
+  lap("solver_setup");
+
+  const PetscInt e0 = PetscInt(kDofsPerNode * model.control_node);
+  PetscVec xp = asm_.create_vector(), b = asm_.create_vector(), x = asm_.create_vector(),
+           r = asm_.create_vector();
+  for (int k = 0; k < 6; ++k) {
+    // Prescribed values: E_k = 1, all others (and the pinned translations) 0.
+    LF_PETSC(VecZeroEntries(xp));
+    PetscInt lo, hi;
+    LF_PETSC(VecGetOwnershipRange(xp, &lo, &hi));
+    if (e0 + k >= lo && e0 + k < hi) LF_PETSC(VecSetValue(xp, e0 + k, 1.0, INSERT_VALUES));
+    LF_PETSC(VecAssemblyBegin(xp));
+    LF_PETSC(VecAssemblyEnd(xp));
+    LF_PETSC(MatMult(K, xp, b));
+    LF_PETSC(VecScale(b, -1.0));
+    {
+      PetscScalar* bb;
+      const PetscScalar* pp;
+      LF_PETSC(VecGetArray(b, &bb));
+      LF_PETSC(VecGetArrayRead(xp, &pp));
+      for (PetscInt row : cons.rows) bb[row - lo] = cons.diagonal * pp[row - lo];
+      LF_PETSC(VecRestoreArrayRead(xp, &pp));
+      LF_PETSC(VecRestoreArray(b, &bb));
+    }
+    LF_PETSC(KSPSolve(ksp, b, x));
+    KSPConvergedReason reason;
+    LF_PETSC(KSPGetConvergedReason(ksp, &reason));
+    PetscInt its;
+    LF_PETSC(KSPGetIterationNumber(ksp, &its));
+    res.iterations[k] = int(its);
+    if (reason <= 0)
+      throw std::runtime_error("homogenization: the linear solve of load case " + std::to_string(k + 1) +
+                               " did not converge (" + KSPConvergedReasons[reason] + " after " +
+                               std::to_string(its) + " iterations)");
+    lap("solve");
+    // Reactions on the E DOFs: the macroscopic stress × V (MODEL.md §2).
+    LF_PETSC(MatMult(K, x, r));
+    for (int i = 0; i < 6; ++i) res.D(i, k) = global_value(model, r, e0 + i) / model.volume;
+    // Love–Weber: σ = (1/V) Σ F ⊗ l over all links.
+    Mat3 s = Mat3::Zero();
+    asm_.for_each_link(x, [&](const LinkState& ls) {
+      const auto& pl = ls.link->element->link();
+      s += pl.facet_force(ls.stress) * (2.0 * pl.half_branch()).transpose();
+    });
+    MPI_Allreduce(MPI_IN_PLACE, s.data(), 9, MPI_DOUBLE, MPI_SUM, model.comm);
+    res.D_love_weber.col(k) = voigt(0.5 * (s + s.transpose()) / model.volume);
+    lap("stress_recovery");
+  }
+
+  PetscBool count = model.n_nodes() * kDofsPerNode <= 60000 ? PETSC_TRUE : PETSC_FALSE;
+  LF_PETSC(PetscOptionsGetBool(nullptr, nullptr, "-linkfem_count_modes", &count, nullptr));
+  if (count) {
+    res.zero_energy_modes = count_zero_energy_modes(Kc);
+    lap("mode_count");
+  }
+  res.constants = elastic_constants(0.5 * (res.D + res.D.transpose()));
+  return res;
+}
+
+}  // namespace linkfem

@@ -1,0 +1,29 @@
+#pragma once
+/// Elastic homogenization (MODEL.md §3): six load cases, one unit component of E
+/// each; reactions on the E DOFs / V = columns of D_e, checked against the
+/// Love–Weber average σ = (1/V) Σ f ⊗ l.
+#include <map>
+#include <string>
+
+#include "analysis/elastic_constants.hpp"
+#include "model/model.hpp"
+
+namespace linkfem {
+
+struct HomogenizationResult {
+  Mat6 D = Mat6::Zero();              ///< from the reactions
+  Mat6 D_love_weber = Mat6::Zero();   ///< from the link forces
+  Mat6 D_affine = Mat6::Zero();       ///< affine bound (21)
+  ElasticConstants constants;
+  AnalyticEstimate analytic;          ///< (26)–(27) for the links' k_N, k_S
+  double sum_area_length = 0;         ///< Σ A_c L_c
+  long zero_energy_modes = -1;        ///< nullity of the constrained K (-1: not counted)
+  int iterations[6] = {0, 0, 0, 0, 0, 0};
+  std::string solver;
+  std::map<std::string, double> timings;
+};
+
+/// Collective. Throws std::runtime_error if a solve does not converge.
+HomogenizationResult homogenize(const Model& model);
+
+}  // namespace linkfem

@@ -1,0 +1,107 @@
+// `linkfem DECK [-o OUTDIR] [--max-input-mb N] [PETSc options]`
+#include <petscsys.h>
+
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <string>
+
+#include "app/collective_io.hpp"
+#include "app/commands.hpp"
+#include "deck/record.hpp"
+#include "model/build_model.hpp"
+#include "model/model_input.hpp"
+#include "registry/analysis_registry.hpp"
+
+namespace linkfem {
+
+namespace {
+
+struct CommandLine {
+  std::string deck;
+  std::string output_dir;  // overrides the deck's Output dir
+  size_t max_input_bytes = size_t(256) << 20;
+};
+
+/// Our own options; everything else is left to PETSc's options database.
+CommandLine parse_command_line(int argc, char** argv) {
+  CommandLine cl;
+  for (int a = 1; a < argc; ++a) {
+    const std::string s = argv[a];
+    auto next = [&]() -> std::string {
+      if (a + 1 >= argc) throw InputError("option " + s + " needs a value");
+      return argv[++a];
+    };
+    if (s == "-o" || s == "--output") {
+      cl.output_dir = next();
+    } else if (s == "--max-input-mb") {
+      const std::string v = next();
+      char* end = nullptr;
+      const double mb = std::strtod(v.c_str(), &end);
+      if (*end || !(mb > 0)) throw InputError("--max-input-mb expects a positive number, got '" + v + "'");
+      cl.max_input_bytes = size_t(mb * 1024 * 1024);
+    } else if (s.size() > 1 && s[0] == '-') {
+      // a PETSc option: skip its value if it has one (a following non-option word)
+      if (a + 1 < argc && argv[a + 1][0] != '-') ++a;
+    } else if (cl.deck.empty()) {
+      cl.deck = s;
+    } else {
+      throw InputError("unexpected argument '" + s + "' (the deck is '" + cl.deck + "')");
+    }
+  }
+  if (cl.deck.empty()) throw InputError("no deck given (usage: linkfem DECK [-o OUTDIR] [PETSc options])");
+  return cl;
+}
+
+int run(int argc, char** argv, bool root) {
+  const double t_start = MPI_Wtime();
+  const CommandLine cl = parse_command_line(argc, argv);
+  Deck deck;
+  deck.path = cl.deck;
+  deck.text = read_file_collective(cl.deck, SourceLoc{}, cl.max_input_bytes, PETSC_COMM_WORLD);
+  deck.records = tokenize_deck(deck.text, deck.path);
+  const auto reader = [&](const std::string& path, const SourceLoc& where) {
+    return read_file_collective(path, where, cl.max_input_bytes, PETSC_COMM_WORLD);
+  };
+  const ModelInput input = read_model_input(deck, reader);
+  const AnalysisFactory* analysis = AnalysisRegistry::instance().find(input.analysis);
+  auto runner = analysis->prepare(input);  // validates the analysis' own records
+  const double t_read = MPI_Wtime();
+
+  Model model = build_model(input, PETSC_COMM_WORLD);
+  const double t_model = MPI_Wtime();
+
+  RunContext ctx{model, input, cl.output_dir.empty() ? input.output_dir : cl.output_dir, root, {}};
+  ctx.timings["read_input"] = t_read - t_start;
+  ctx.timings["model_setup"] = t_model - t_read;
+  if (root) {
+    std::error_code ec;
+    std::filesystem::create_directories(ctx.output_dir, ec);
+    if (ec) throw InputError("cannot create output folder '" + ctx.output_dir + "': " + ec.message());
+  }
+  MPI_Barrier(PETSC_COMM_WORLD);
+  return runner->run(ctx);
+}
+
+}  // namespace
+
+int run_deck_command(int argc, char** argv) {
+  static const char help[] = "linkfem DECK [-o OUTDIR] [--max-input-mb N] [PETSc options]\n";
+  if (PetscInitialize(&argc, &argv, nullptr, help) != 0) return 3;
+  int rank = 0;
+  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
+  int code = 0;
+  try {
+    code = run(argc, argv, rank == 0);
+  } catch (const InputError& e) {
+    if (rank == 0) std::fprintf(stderr, "linkfem: error: %s\n", e.what());
+    code = 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "linkfem: error (rank %d): %s\n", rank, e.what());
+    code = 2;
+  }
+  PetscFinalize();
+  return code;
+}
+
+}  // namespace linkfem

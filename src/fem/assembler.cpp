@@ -1,0 +1,158 @@
+#include "fem/assembler.hpp"
+
+#include <algorithm>
+
+#include "elements/particle_link.hpp"
+
+namespace linkfem {
+
+Assembler::Assembler(const Model& model, HistoryStore& history) : model_(model), history_(history) {
+  const Index begin = model.owned_begin(), end = model.owned_end();
+  for (const auto& l : model.links) {
+    const auto nodes = l.element->nodes();
+    for (int a = 0; a < l.element->num_nodes(); ++a)
+      if (nodes[a] < begin || nodes[a] >= end) ghost_nodes_.push_back(nodes[a]);
+  }
+  std::sort(ghost_nodes_.begin(), ghost_nodes_.end());
+  ghost_nodes_.erase(std::unique(ghost_nodes_.begin(), ghost_nodes_.end()), ghost_nodes_.end());
+  const Index n_owned = end - begin;
+  local_block_.reserve(model.links.size());
+  for (const auto& l : model.links) {
+    const auto nodes = l.element->nodes();
+    std::array<Index, 3> blk{-1, -1, -1};
+    for (int a = 0; a < l.element->num_nodes(); ++a) {
+      if (nodes[a] >= begin && nodes[a] < end) blk[a] = nodes[a] - begin;
+      else blk[a] = n_owned + (std::lower_bound(ghost_nodes_.begin(), ghost_nodes_.end(), nodes[a]) -
+                               ghost_nodes_.begin());
+    }
+    local_block_.push_back(blk);
+  }
+  std::vector<PetscInt> ghosts(ghost_nodes_.begin(), ghost_nodes_.end());
+  LF_PETSC(VecCreateGhostBlock(model.comm, kDofsPerNode, kDofsPerNode * n_owned, PETSC_DECIDE,
+                               static_cast<PetscInt>(ghosts.size()), ghosts.data(), ghosted_.out()));
+}
+
+PetscVec Assembler::create_vector() const {
+  PetscVec v;
+  const Index n_owned = model_.owned_end() - model_.owned_begin();
+  LF_PETSC(VecCreate(model_.comm, v.out()));
+  LF_PETSC(VecSetSizes(v, kDofsPerNode * n_owned, kDofsPerNode * model_.n_nodes()));
+  LF_PETSC(VecSetBlockSize(v, kDofsPerNode));
+  LF_PETSC(VecSetFromOptions(v));
+  return v;
+}
+
+PetscMat Assembler::create_matrix() const {
+  const PetscInt n_local = kDofsPerNode * (model_.owned_end() - model_.owned_begin());
+  const PetscInt n_global = kDofsPerNode * model_.n_nodes();
+  auto make = [&](PetscMat& m) {
+    LF_PETSC(MatCreate(model_.comm, m.out()));
+    LF_PETSC(MatSetSizes(m, n_local, n_local, n_global, n_global));
+    LF_PETSC(MatSetBlockSize(m, kDofsPerNode));
+  };
+  PetscMat pre, K;
+  make(pre);
+  LF_PETSC(MatSetType(pre, MATPREALLOCATOR));
+  LF_PETSC(MatSetUp(pre));
+  const std::vector<PetscScalar> zeros(kMaxElementDofs * kMaxElementDofs, 0.0);
+  // Every node couples to itself (diagonal block present even for an isolated node).
+  for (Index n = model_.owned_begin(); n < model_.owned_end(); ++n) {
+    const PetscInt b = static_cast<PetscInt>(n);
+    LF_PETSC(MatSetValuesBlocked(pre, 1, &b, 1, &b, zeros.data(), INSERT_VALUES));
+  }
+  for (const auto& l : model_.links) {
+    const auto nodes = l.element->nodes();
+    const PetscInt idx[3] = {PetscInt(nodes[0]), PetscInt(nodes[1]), PetscInt(nodes[2])};
+    const int nn = l.element->num_nodes();
+    LF_PETSC(MatSetValuesBlocked(pre, nn, idx, nn, idx, zeros.data(), INSERT_VALUES));
+  }
+  LF_PETSC(MatAssemblyBegin(pre, MAT_FINAL_ASSEMBLY));
+  LF_PETSC(MatAssemblyEnd(pre, MAT_FINAL_ASSEMBLY));
+  make(K);
+  LF_PETSC(MatSetType(K, MATAIJ));
+  LF_PETSC(MatSetFromOptions(K));
+  LF_PETSC(MatPreallocatorPreallocate(pre, PETSC_TRUE, K));
+  LF_PETSC(MatSetOption(K, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE));
+  LF_PETSC(MatSetOption(K, MAT_SYMMETRIC, PETSC_TRUE));
+  LF_PETSC(MatSetOption(K, MAT_SYMMETRY_ETERNAL, PETSC_TRUE));
+  return K;
+}
+
+void Assembler::gather(Vec u) {
+  LF_PETSC(VecCopy(u, ghosted_));
+  LF_PETSC(VecGhostUpdateBegin(ghosted_, INSERT_VALUES, SCATTER_FORWARD));
+  LF_PETSC(VecGhostUpdateEnd(ghosted_, INSERT_VALUES, SCATTER_FORWARD));
+}
+
+ElemVec Assembler::element_dofs(size_t e) const {
+  const int nn = model_.links[e].element->num_nodes();
+  ElemVec d(kDofsPerNode * nn);
+  for (int a = 0; a < nn; ++a)
+    for (int c = 0; c < kDofsPerNode; ++c) d[kDofsPerNode * a + c] = local_[kDofsPerNode * local_block_[e][a] + c];
+  return d;
+}
+
+void Assembler::for_each_link(Vec u, const std::function<void(const LinkState&)>& visit) {
+  gather(u);
+  Vec lf;
+  LF_PETSC(VecGhostGetLocalForm(ghosted_, &lf));
+  LF_PETSC(VecGetArrayRead(lf, &local_));
+  for (size_t e = 0; e < model_.links.size(); ++e) {
+    const auto& l = model_.links[e];
+    const Vec3 eps = l.element->strain(element_dofs(e));
+    Vec3 sigma;
+    Mat3 D;
+    l.material->evaluate(eps, history_.committed(e), history_.trial(e), l.element->link().info(),
+                         TangentKind::Elastic, sigma, D);
+    visit({&l, e, eps, sigma});
+  }
+  LF_PETSC(VecRestoreArrayRead(lf, &local_));
+  LF_PETSC(VecGhostRestoreLocalForm(ghosted_, &lf));
+  local_ = nullptr;
+}
+
+bool Assembler::assemble(Vec u, Vec f_int, Mat K, TangentKind kind) {
+  gather(u);
+  Vec lf;
+  LF_PETSC(VecGhostGetLocalForm(ghosted_, &lf));
+  LF_PETSC(VecGetArrayRead(lf, &local_));
+  if (f_int) LF_PETSC(VecZeroEntries(f_int));
+  if (K) LF_PETSC(MatZeroEntries(K));
+  int ok = 1;
+  for (size_t e = 0; e < model_.links.size(); ++e) {
+    const auto& l = model_.links[e];
+    const int nn = l.element->num_nodes();
+    const auto nodes = l.element->nodes();
+    const PetscInt idx[3] = {PetscInt(nodes[0]), PetscInt(nodes[1]), PetscInt(nodes[2])};
+    const Vec3 eps = l.element->strain(element_dofs(e));
+    Vec3 sigma;
+    Mat3 D;
+    if (!l.material->evaluate(eps, history_.committed(e), history_.trial(e), l.element->link().info(), kind,
+                              sigma, D))
+      ok = 0;
+    if (f_int) {
+      const ElemVec f = l.element->force(sigma);
+      LF_PETSC(VecSetValuesBlocked(f_int, nn, idx, f.data(), ADD_VALUES));
+    }
+    if (K) {
+      const ElemMat ke = l.element->stiffness(D);
+      LF_PETSC(MatSetValuesBlocked(K, nn, idx, nn, idx, ke.data(), ADD_VALUES));
+    }
+  }
+  LF_PETSC(VecRestoreArrayRead(lf, &local_));
+  LF_PETSC(VecGhostRestoreLocalForm(ghosted_, &lf));
+  local_ = nullptr;
+  if (f_int) {
+    LF_PETSC(VecAssemblyBegin(f_int));
+    LF_PETSC(VecAssemblyEnd(f_int));
+  }
+  if (K) {
+    LF_PETSC(MatAssemblyBegin(K, MAT_FINAL_ASSEMBLY));
+    LF_PETSC(MatAssemblyEnd(K, MAT_FINAL_ASSEMBLY));
+  }
+  int all_ok = 0;
+  MPI_Allreduce(&ok, &all_ok, 1, MPI_INT, MPI_MIN, model_.comm);
+  return all_ok == 1;
+}
+
+}  // namespace linkfem

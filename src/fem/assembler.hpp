@@ -1,0 +1,54 @@
+#pragma once
+/// Assembly of the global internal force and tangent into PETSc parallel objects
+/// (block size 6: one block per node). Each rank assembles its own links; values
+/// for rows of other ranks travel through PETSc's stash. The matrix is
+/// preallocated exactly (MATPREALLOCATOR) from the link pattern.
+#include <functional>
+#include <vector>
+
+#include "fem/history.hpp"
+#include "fem/petsc_handles.hpp"
+#include "model/model.hpp"
+
+namespace linkfem {
+
+/// Link state at a solution, as seen by the analyses and outputs.
+struct LinkState {
+  const ModelLink* link;
+  size_t index;  ///< index in Model::links
+  Vec3 strain;   ///< ε (4), local frame
+  Vec3 stress;   ///< σ, local frame
+};
+
+class Assembler {
+ public:
+  Assembler(const Model& model, HistoryStore& history);
+
+  const Model& model() const { return model_; }
+  /// A global vector with the DOF layout (6 per node, rank-contiguous).
+  PetscVec create_vector() const;
+  /// The tangent matrix, preallocated exactly; type AIJ unless -mat_type says otherwise.
+  PetscMat create_matrix() const;
+
+  /// f_int(u) and/or K(u) (either may be null). Material evaluations read the
+  /// committed history and write the trial one. Returns false if a material
+  /// reported an inadmissible state (on any rank).
+  bool assemble(Vec u, Vec f_int, Mat K, TangentKind kind);
+
+  /// Visit this rank's links at solution u (trial history is written as in assemble()).
+  void for_each_link(Vec u, const std::function<void(const LinkState&)>& visit);
+
+ private:
+  void gather(Vec u);  // u → ghosted local copy
+  ElemVec element_dofs(size_t link) const;
+
+  const Model& model_;
+  HistoryStore& history_;
+  PetscVec ghosted_;
+  std::vector<Index> ghost_nodes_;
+  std::vector<std::array<Index, 3>> local_block_;  // per link: block of each node in the local form
+  const PetscScalar* local_ = nullptr;
+  PetscVec local_form_;
+};
+
+}  // namespace linkfem

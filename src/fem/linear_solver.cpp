@@ -1,0 +1,175 @@
+#include "fem/linear_solver.hpp"
+
+#include <petscmat.h>
+
+#include <array>
+#include <cmath>
+
+namespace linkfem {
+
+Constraints make_constraints(const Model& m, const std::vector<int>& prescribed_strains, Mat K) {
+  Constraints c;
+  PetscInt lo = 0, hi = 0;
+  LF_PETSC(MatGetOwnershipRange(K, &lo, &hi));
+  auto add = [&](PetscInt row) {
+    if (row >= lo && row < hi) c.rows.push_back(row);
+  };
+  for (int d = 0; d < 3; ++d) add(PetscInt(kDofsPerNode * m.pinned_node + d));
+  for (int s : prescribed_strains) add(PetscInt(kDofsPerNode * m.control_node + s));
+  // A diagonal of the size of the matrix's own keeps the conditioning unchanged.
+  PetscReal norm = 0;
+  LF_PETSC(MatNorm(K, NORM_INFINITY, &norm));
+  c.diagonal = norm > 0 ? norm : 1.0;
+  return c;
+}
+
+PetscMat constrained_copy(Mat K, const Constraints& c) {
+  PetscMat Kc;
+  LF_PETSC(MatDuplicate(K, MAT_COPY_VALUES, Kc.out()));
+  LF_PETSC(MatZeroRowsColumns(Kc, PetscInt(c.rows.size()), c.rows.data(), c.diagonal, nullptr, nullptr));
+  return Kc;
+}
+
+PetscMat stabilised_copy(const Model& m, Mat K, Mat Kc, const Constraints& c, double eps) {
+  PetscVec d;
+  LF_PETSC(MatCreateVecs(K, nullptr, d.out()));
+  LF_PETSC(MatGetDiagonal(K, d));
+  PetscInt lo = 0, hi = 0;
+  LF_PETSC(VecGetOwnershipRange(d, &lo, &hi));
+  const PetscInt control_lo = PetscInt(kDofsPerNode * m.control_node);
+  std::array<double, kDofsPerNode> sum{}, mean{};
+  {
+    const PetscScalar* a;
+    LF_PETSC(VecGetArrayRead(d, &a));
+    for (PetscInt i = lo; i < hi && i < control_lo; ++i) sum[i % kDofsPerNode] += std::abs(a[i - lo]);
+    LF_PETSC(VecRestoreArrayRead(d, &a));
+  }
+  MPI_Allreduce(sum.data(), mean.data(), kDofsPerNode, MPI_DOUBLE, MPI_SUM, m.comm);
+  // A component with zero stiffness everywhere (e.g. rotations when k_S = 0)
+  // borrows the scale of the translations, times the squared radius.
+  const double r0 = m.node_radius.empty() ? 1.0 : m.node_radius[0];
+  for (int k = 0; k < kDofsPerNode; ++k) {
+    mean[k] /= double(m.n_particle_nodes);
+    if (!(mean[k] > 0)) mean[k] = (k < 3 ? 1.0 : r0 * r0) * std::max({mean[0], mean[1], mean[2], 1e-300});
+  }
+  {
+    PetscScalar* a;
+    LF_PETSC(VecGetArray(d, &a));
+    for (PetscInt i = lo; i < hi; ++i) a[i - lo] = i < control_lo ? eps * mean[i % kDofsPerNode] : 0.0;
+    for (PetscInt r : c.rows) a[r - lo] = 0.0;
+    LF_PETSC(VecRestoreArray(d, &a));
+  }
+  PetscMat P;
+  LF_PETSC(MatDuplicate(Kc, MAT_COPY_VALUES, P.out()));
+  LF_PETSC(MatDiagonalSet(P, d, ADD_VALUES));
+  return P;
+}
+
+/// Near null space for AMG: per particle, the 6 rigid-body motions of the whole
+/// assembly (translations; rotations u = ω × x with φ = ω).
+static PetscNullSpace rigid_body_modes(const Model& m, Mat P) {
+  std::array<PetscVec, 6> v;
+  PetscInt lo = 0, hi = 0;
+  LF_PETSC(MatGetOwnershipRange(P, &lo, &hi));
+  const Vec3 centre = 0.5 * m.cell;
+  for (int k = 0; k < 6; ++k) {
+    LF_PETSC(MatCreateVecs(P, v[k].out(), nullptr));
+    PetscScalar* a;
+    LF_PETSC(VecGetArray(v[k], &a));
+    for (PetscInt i = lo; i < hi; ++i) a[i - lo] = 0;
+    for (Index n = lo / kDofsPerNode; n < hi / kDofsPerNode && n < m.n_particle_nodes; ++n) {
+      PetscScalar* b = a + (kDofsPerNode * n - lo);
+      if (k < 3) {
+        b[k] = 1.0;
+      } else {
+        const Vec3 w = Vec3::Unit(k - 3);
+        const Vec3 u = w.cross(m.node_x[n] - centre);
+        b[0] = u.x(); b[1] = u.y(); b[2] = u.z();
+        b[k] = 1.0;
+      }
+    }
+    LF_PETSC(VecRestoreArray(v[k], &a));
+  }
+  Vec raw[6];
+  for (int k = 0; k < 6; ++k) raw[k] = v[k];
+  // MatNullSpaceCreate wants orthonormal vectors: modified Gram–Schmidt.
+  for (int k = 0; k < 6; ++k) {
+    for (int j = 0; j < k; ++j) {
+      PetscScalar dot;
+      LF_PETSC(VecDot(raw[k], raw[j], &dot));
+      LF_PETSC(VecAXPY(raw[k], -dot, raw[j]));
+    }
+    LF_PETSC(VecNormalize(raw[k], nullptr));
+  }
+  PetscNullSpace nsp;
+  LF_PETSC(MatNullSpaceCreate(m.comm, PETSC_FALSE, 6, raw, nsp.out()));
+  return nsp;
+}
+
+PetscKSP make_linear_solver(const Model& m, Mat A, Mat P, std::string* description) {
+  PetscKSP ksp;
+  LF_PETSC(KSPCreate(m.comm, ksp.out()));
+  LF_PETSC(KSPSetOperators(ksp, A, P));
+  LF_PETSC(KSPSetType(ksp, KSPCG));
+  LF_PETSC(KSPSetTolerances(ksp, 1e-12, 1e-300, PETSC_DEFAULT, 2000));
+  PC pc;
+  LF_PETSC(KSPGetPC(ksp, &pc));
+  // A sparse direct factorisation is the fastest and most robust below ~10⁵ DOFs;
+  // beyond, its fill grows superlinearly and AMG wins.
+  const bool direct = m.n_nodes() * kDofsPerNode <= 150000;
+  if (direct) {
+    LF_PETSC(PCSetType(pc, PCCHOLESKY));
+#if defined(PETSC_HAVE_MUMPS)
+    LF_PETSC(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
+#endif
+  } else {
+    LF_PETSC(PCSetType(pc, PCGAMG));
+    PetscNullSpace nsp = rigid_body_modes(m, P);
+    LF_PETSC(MatSetNearNullSpace(P, nsp));
+  }
+  LF_PETSC(KSPSetFromOptions(ksp));
+  if (description) {
+    KSPType kt;
+    PCType pt;
+    LF_PETSC(KSPGetType(ksp, &kt));
+    LF_PETSC(PCGetType(pc, &pt));
+    *description = std::string(kt) + " + " + pt;
+    MatSolverType st = nullptr;
+    PetscBool is_factor = PETSC_FALSE;
+    LF_PETSC(PetscObjectTypeCompareAny((PetscObject)pc, &is_factor, PCCHOLESKY, PCLU, PCICC, PCILU, ""));
+    if (is_factor) {
+      LF_PETSC(PCFactorGetMatSolverType(pc, &st));
+      if (st) *description += std::string(" (") + st + ")";
+    }
+  }
+  return ksp;
+}
+
+long count_zero_energy_modes(Mat Kc) {
+#if defined(PETSC_HAVE_MUMPS)
+  PetscMat F;
+  LF_PETSC(MatGetFactor(Kc, MATSOLVERMUMPS, MAT_FACTOR_CHOLESKY, F.out()));
+  LF_PETSC(MatMumpsSetIcntl(F, 24, 1));  // null pivot detection
+  // A pivot below 1e-9·‖K‖ is a zero-energy mode: the rounding level of the
+  // exact zeros is ~1e-16, the softest genuine mode of a jammed packing is far above.
+  LF_PETSC(MatMumpsSetCntl(F, 3, 1e-9));
+  MatFactorInfo info;
+  LF_PETSC(MatFactorInfoInitialize(&info));
+  LF_PETSC(MatCholeskyFactorSymbolic(F, Kc, nullptr, &info));
+  LF_PETSC(MatCholeskyFactorNumeric(F, Kc, &info));
+  PetscInt nnull = 0;
+  LF_PETSC(MatMumpsGetInfog(F, 28, &nnull));
+  return nnull;
+#else
+  (void)Kc;
+  return -1;
+#endif
+}
+
+double stabilization_from_options() {
+  PetscReal eps = 1e-8;
+  LF_PETSC(PetscOptionsGetReal(nullptr, nullptr, "-linkfem_stabilization", &eps, nullptr));
+  return eps;
+}
+
+}  // namespace linkfem

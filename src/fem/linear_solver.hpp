@@ -1,0 +1,44 @@
+#pragma once
+/// The linear-algebra pieces shared by the analyses: prescribed DOFs, the
+/// stabilised preconditioning matrix that keeps zero-energy modes (MODEL.md §1)
+/// away from the factorisation, and the KSP with size-dependent defaults.
+#include <vector>
+
+#include "fem/petsc_handles.hpp"
+#include "model/model.hpp"
+
+namespace linkfem {
+
+/// DOFs with prescribed values (global indices owned by this rank).
+struct Constraints {
+  std::vector<PetscInt> rows;
+  double diagonal = 1.0;  ///< value put on the diagonal of a prescribed row
+};
+
+/// Rows of the 3 translations of the pinned particle and the chosen macro-strain
+/// components (indices 0..5 into {Ex, Ey, Ez, Eyz, Ezx, Exy}), this rank's part.
+Constraints make_constraints(const Model& m, const std::vector<int>& prescribed_strains, Mat K);
+
+/// K with the prescribed rows and columns replaced by diagonal·I.
+PetscMat constrained_copy(Mat K, const Constraints& c);
+
+/// Kc + ε·diag(s): s is, per DOF component (u, v, w, φx, φy, φz), the mean diagonal
+/// of K over the particles, so the shift is scale free. Zero on prescribed rows
+/// and on the control node. The Krylov solver then iterates on the exact Kc,
+/// preconditioned by the factorised stabilised matrix: the zero-energy modes are
+/// never factorised, and the result is the ε → 0 limit.
+PetscMat stabilised_copy(const Model& m, Mat K, Mat Kc, const Constraints& c, double eps);
+
+/// The linear solver for operator A with preconditioning matrix P. Defaults:
+/// CG; sparse Cholesky (MUMPS) for small systems, GAMG with the rigid-body near
+/// null space beyond; every -ksp_/-pc_ option overrides. Returns its description.
+PetscKSP make_linear_solver(const Model& m, Mat A, Mat P, std::string* description);
+
+/// Number of zero-energy modes of Kc (its nullity), from MUMPS's null-pivot
+/// detection on an LDLᵀ factorisation; -1 if MUMPS is not available.
+long count_zero_energy_modes(Mat Kc);
+
+/// Stabilisation ε from -linkfem_stabilization (default 1e-8).
+double stabilization_from_options();
+
+}  // namespace linkfem

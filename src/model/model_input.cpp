@@ -1,0 +1,262 @@
+#include "model/model_input.hpp"
+
+#include <filesystem>
+#include <set>
+
+#include "packing/packing_io.hpp"
+#include "registry/analysis_registry.hpp"
+#include "registry/element_registry.hpp"
+#include "registry/material_registry.hpp"
+
+namespace linkfem {
+
+namespace {
+
+const std::vector<std::string> kModelRecords = {"Analysis", "Cell",  "Packing", "Links",
+                                                "Material", "Particle", "Link", "Output"};
+
+ParamSpec cell_spec() { return {}; }
+
+ParamSpec packing_spec() {
+  ParamSpec s;
+  s.string("file", "packing file (`# cell Cx Cy Cz` then `x y z r` lines, or YADE `#format x_y_z_r`)");
+  s.flag("generate", "make a jammed packing by simulated compression");
+  s.integer("n", "number of particles to generate").min(2);
+  s.integer("seed", "random seed of the generator").min(0).value(1);
+  s.real("radius", "particle radius R of the generated packing").positive().value(1.0);
+  s.check([](const ParamValues& v) {
+    if (v.given("file") == v.flag("generate"))
+      throw v.error("", "expected exactly one of 'file \"PATH\"' or 'generate n N ...'");
+    if (v.flag("generate") && !v.given("n")) throw v.error("", "'generate' needs 'n N'");
+    if (v.given("file") && (v.given("n") || v.given("seed") || v.given("radius")))
+      throw v.error("", "'n', 'seed' and 'radius' belong to 'generate', not to 'file'");
+  });
+  return s;
+}
+
+ParamSpec links_spec() {
+  ParamSpec s;
+  s.real("ratio", "interaction ratio I_R: link when L <= 2*I_R*R").required().min(1.0);
+  s.integer("material", "material id of the links").required().min(0);
+  s.real("area", "facet area A (default pi*R^2, eq. (1))").positive();
+  s.word("element", {}, "element of interior links").text("ParticleLink");
+  s.word("periodic_element", {}, "element of links crossing the cell boundary").text("PeriodicLink");
+  return s;
+}
+
+ParamSpec particle_spec() {
+  ParamSpec s;
+  s.real("coords", "centre X Y Z", 3).required();
+  s.real("radius", "radius R").required().positive();
+  return s;
+}
+
+ParamSpec link_spec() {
+  ParamSpec s;
+  s.integer("particles", "particle ids I J", 2).required().min(0);
+  s.integer("image", "image shift KX KY KZ of particle J", 3).values({0, 0, 0});
+  s.integer("material", "material id").required().min(0);
+  s.real("area", "facet area A (default pi*min(Ri,Rj)^2)").positive();
+  return s;
+}
+
+ParamSpec output_spec() {
+  ParamSpec s;
+  s.string("dir", "output folder (relative to the working directory)").text("out");
+  return s;
+}
+
+}  // namespace
+
+std::string resolve_path(const std::string& deck_dir, const std::string& path) {
+  namespace fs = std::filesystem;
+  if (path.empty() || fs::path(path).is_absolute() || deck_dir.empty()) return path;
+  return (fs::path(deck_dir) / path).lexically_normal().string();
+}
+
+ModelInput read_model_input(const Deck& deck, const TextFileReader& read_file) {
+  ModelInput in;
+  in.deck_path = deck.path;
+  in.deck_dir = std::filesystem::path(deck.path).parent_path().string();
+  in.deck_text = deck.text;
+
+  // The analysis decides which further record keywords are valid: find it first.
+  const Record* analysis_rec = nullptr;
+  for (const auto& r : deck.records)
+    if (r.keyword.text == "Analysis") {
+      if (analysis_rec)
+        throw InputError(r.loc(), "second Analysis record (the first is at " + analysis_rec->loc().str() + ")");
+      analysis_rec = &r;
+    }
+  if (!analysis_rec)
+    throw InputError(SourceLoc{deck.path, 0, 0}, "no Analysis record (expected e.g. 'Analysis homogenization')");
+  const AnalysisFactory* analysis = nullptr;
+  ParamSpec analysis_params;
+  in.analysis_params = parse_record(*analysis_rec, {false, true, 0, 0}, [&](const Token& t) -> const ParamSpec& {
+    analysis = AnalysisRegistry::instance().find(t.text);
+    if (!analysis)
+      throw InputError(t.loc, "unknown analysis '" + t.text + "'" +
+                                  did_you_mean(t.text, AnalysisRegistry::instance().names()));
+    analysis_params = analysis->params();
+    return analysis_params;
+  });
+  in.analysis = analysis->name;
+  std::vector<std::string> known = kModelRecords;
+  known.insert(known.end(), analysis->records.begin(), analysis->records.end());
+
+  std::optional<Vec3> cell;
+  SourceLoc cell_loc;
+  const Record* packing_rec = nullptr;
+  std::map<long, SourceLoc> particle_seen;
+  std::map<long, SourceLoc> link_seen;
+  std::vector<std::pair<long, ParamValues>> particles;
+  bool output_seen = false;
+  for (const auto& r : deck.records) {
+    const std::string& kw = r.keyword.text;
+    if (kw == "Analysis") continue;
+    if (std::find(analysis->records.begin(), analysis->records.end(), kw) != analysis->records.end()) {
+      in.analysis_records.push_back(r);
+      continue;
+    }
+    if (kw == "Cell") {
+      if (cell) throw InputError(r.loc(), "second Cell record (the first is at " + cell_loc.str() + ")");
+      const ParamValues v = parse_record(r, {false, false, 1, 3}, cell_spec());
+      const auto& c = v.positional();
+      if (c.size() == 2) throw InputError(r.loc(), "Cell expects 1 value (cube) or 3 values (Cx Cy Cz), got 2");
+      for (double x : c)
+        if (!(x > 0)) throw InputError(r.loc(), "Cell sides must be > 0");
+      cell = c.size() == 1 ? Vec3(c[0], c[0], c[0]) : Vec3(c[0], c[1], c[2]);
+      cell_loc = r.loc();
+    } else if (kw == "Packing") {
+      if (packing_rec) throw InputError(r.loc(), "second Packing record (the first is at " + packing_rec->loc().str() + ")");
+      packing_rec = &r;
+    } else if (kw == "Links") {
+      if (in.links_rule) throw InputError(r.loc(), "second Links record (the first is at " + in.links_rule->loc.str() + ")");
+      const ParamValues v = parse_record(r, {}, links_spec());
+      LinksRule rule;
+      rule.ratio = v.real("ratio");
+      rule.material = static_cast<int>(v.integer("material"));
+      if (v.given("area")) rule.area = v.real("area");
+      rule.element = v.string("element");
+      rule.periodic_element = v.string("periodic_element");
+      for (const auto& [key, name] : {std::pair{"element", rule.element}, {"periodic_element", rule.periodic_element}})
+        if (!ElementRegistry::instance().find(name))
+          throw v.error(key, "unknown element '" + name + "'" + did_you_mean(name, ElementRegistry::instance().names()));
+      rule.loc = r.loc();
+      in.links_rule = rule;
+    } else if (kw == "Material") {
+      const MaterialFactory* factory = nullptr;
+      ParamSpec spec;
+      const ParamValues v = parse_record(r, {true, true, 0, 0}, [&](const Token& t) -> const ParamSpec& {
+        factory = MaterialRegistry::instance().find(t.text);
+        if (!factory)
+          throw InputError(t.loc, "unknown material type '" + t.text + "'" +
+                                      did_you_mean(t.text, MaterialRegistry::instance().names()));
+        spec = factory->params();
+        return spec;
+      });
+      const int id = static_cast<int>(*v.id());
+      if (in.materials.count(id))
+        throw InputError(r.loc(), "duplicate Material id " + std::to_string(id) + " (first defined at " +
+                                      in.materials[id].loc.str() + ")");
+      in.materials[id] = {id, factory->name, factory->make(v), r.loc()};
+    } else if (kw == "Particle") {
+      ParamValues v = parse_record(r, {true, false, 0, 0}, particle_spec());
+      const long id = *v.id();
+      if (particle_seen.count(id))
+        throw InputError(r.loc(), "duplicate Particle id " + std::to_string(id) + " (first defined at " +
+                                      particle_seen[id].str() + ")");
+      particle_seen[id] = r.loc();
+      particles.emplace_back(id, std::move(v));
+    } else if (kw == "Link") {
+      const ParamValues v = parse_record(r, {true, false, 0, 0}, link_spec());
+      const long id = *v.id();
+      if (link_seen.count(id))
+        throw InputError(r.loc(), "duplicate Link id " + std::to_string(id) + " (first defined at " +
+                                      link_seen[id].str() + ")");
+      link_seen[id] = r.loc();
+      ExplicitLink l;
+      l.id = id;
+      const auto pij = v.integers("particles");
+      l.i = pij[0];
+      l.j = pij[1];
+      const auto img = v.integers("image");
+      l.image = Eigen::Vector3i(int(img[0]), int(img[1]), int(img[2]));
+      l.material = static_cast<int>(v.integer("material"));
+      if (v.given("area")) l.area = v.real("area");
+      l.loc = r.loc();
+      in.explicit_links.push_back(l);
+    } else if (kw == "Output") {
+      if (output_seen) throw InputError(r.loc(), "second Output record");
+      output_seen = true;
+      in.output_dir = parse_record(r, {}, output_spec()).string("dir");
+    } else {
+      throw InputError(r.loc(), "unknown record '" + kw + "'" + did_you_mean(kw, known) +
+                                    " (this analysis accepts records: " + [&] {
+                                      std::string s;
+                                      for (const auto& k : known) s += (s.empty() ? "" : ", ") + k;
+                                      return s;
+                                    }() + ")");
+    }
+  }
+
+  // The particles: a packing file, a generated packing, or Particle records.
+  if (packing_rec && !particles.empty())
+    throw InputError(packing_rec->loc(), "a deck has either a Packing record or Particle records, not both "
+                                         "(first Particle at " + particle_seen.begin()->second.str() + ")");
+  if (packing_rec) {
+    const ParamValues v = parse_record(*packing_rec, {}, packing_spec());
+    if (v.given("file")) {
+      const std::string path = resolve_path(in.deck_dir, v.string("file"));
+      in.packing = parse_packing(read_file(path, v.loc("file")), path, cell);
+      in.packing_source = path;
+    } else {
+      throw v.error("generate", "packing generation is not available in this build");
+    }
+  } else if (!particles.empty()) {
+    if (!cell) throw InputError(particles.front().second.record_loc(), "Particle records need a Cell record");
+    in.packing.cell = *cell;
+    for (const auto& [id, v] : particles) {
+      const auto c = v.reals("coords");
+      Vec3 x(c[0], c[1], c[2]);
+      for (int d = 0; d < 3; ++d)
+        if (x[d] < 0 || x[d] >= (*cell)[d])
+          throw v.error("coords", "particle " + std::to_string(id) + " lies outside the cell [0, C)");
+      in.packing.x.push_back(x);
+      in.packing.r.push_back(v.real("radius"));
+      in.particle_ids.push_back(id);
+    }
+    in.packing_source = "Particle records";
+  } else {
+    throw InputError(SourceLoc{deck.path, 0, 0},
+                     "no particles: expected a 'Packing file \"PATH\"' record, 'Packing generate n N', or "
+                     "Particle records");
+  }
+
+  // Links: a rule, explicit records, or both is an error.
+  if (in.links_rule && !in.explicit_links.empty())
+    throw InputError(in.explicit_links.front().loc, "a deck has either a Links record or Link records, not both");
+  if (!in.links_rule && in.explicit_links.empty())
+    throw InputError(SourceLoc{deck.path, 0, 0}, "no links: expected e.g. 'Links ratio 1.05 material 1'");
+  auto check_material = [&](int id, const SourceLoc& loc) {
+    if (!in.materials.count(id))
+      throw InputError(loc, "reference to undefined Material " + std::to_string(id));
+  };
+  if (in.links_rule) check_material(in.links_rule->material, in.links_rule->loc);
+  std::map<long, size_t> index_of;
+  for (size_t a = 0; a < in.particle_ids.size(); ++a) index_of[in.particle_ids[a]] = a;
+  for (auto& l : in.explicit_links) {
+    check_material(l.material, l.loc);
+    for (long* p : {&l.i, &l.j}) {
+      auto it = index_of.find(*p);
+      if (it == index_of.end())
+        throw InputError(l.loc, "Link " + std::to_string(l.id) + " refers to undefined Particle " + std::to_string(*p));
+      *p = static_cast<long>(it->second);
+    }
+    if (l.i == l.j && l.image.isZero())
+      throw InputError(l.loc, "Link " + std::to_string(l.id) + " joins a particle to itself");
+  }
+  return in;
+}
+
+}  // namespace linkfem

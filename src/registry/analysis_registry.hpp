@@ -1,0 +1,61 @@
+#pragma once
+/// Registry of analyses keyed by the deck's `Analysis TYPE`. An analysis declares
+/// the parameters of its Analysis record and the extra record keywords it owns
+/// (e.g. Load); prepare() validates all of them before any heavy work and returns
+/// a runner. Register with
+///   LINKFEM_REGISTER_ANALYSIS(homogenization, {"homogenization", params, {"Load"}, prepare});
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "deck/params.hpp"
+
+namespace linkfem {
+
+struct ModelInput;
+struct Model;
+
+/// What a running analysis gets from the front end.
+struct RunContext {
+  Model& model;
+  const ModelInput& input;
+  std::string output_dir;   ///< created, writable
+  bool root = true;         ///< this rank prints and writes shared files
+  std::map<std::string, double> timings;  ///< set-up phases already measured (seconds)
+};
+
+class AnalysisRunner {
+ public:
+  virtual ~AnalysisRunner() = default;
+  /// Run on all ranks; returns the exit code (0 success). Errors: throws.
+  virtual int run(RunContext& ctx) = 0;
+};
+
+struct AnalysisFactory {
+  std::string name;
+  std::function<ParamSpec()> params;                 ///< of the Analysis record
+  std::vector<std::string> records;                  ///< record keywords owned by this analysis
+  std::function<std::unique_ptr<AnalysisRunner>(const ModelInput&)> prepare;
+  std::string doc;
+};
+
+class AnalysisRegistry {
+ public:
+  static AnalysisRegistry& instance();
+  void add(AnalysisFactory f);  ///< throws on a duplicate name
+  const AnalysisFactory* find(const std::string& name) const;
+  std::vector<std::string> names() const;
+
+ private:
+  std::map<std::string, AnalysisFactory> factories_;
+};
+
+bool register_analysis_or_die(AnalysisFactory f);
+
+}  // namespace linkfem
+
+#define LINKFEM_REGISTER_ANALYSIS(tag, ...) \
+  static const bool linkfem_registered_analysis_##tag [[maybe_unused]] = \
+      ::linkfem::register_analysis_or_die(::linkfem::AnalysisFactory __VA_ARGS__)
