@@ -1,5 +1,6 @@
 /// The deck tokenizer: text -> records of words, numbers and strings with
 /// file:line:col, and the file reader with its size limit.
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -37,17 +38,14 @@ std::string format_number(double v) {
 
 namespace {
 
-bool is_letter(char c) {
-  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
-}
-bool is_digit(char c) {
-  return c >= '0' && c <= '9';
+bool is_word_start(char c) {
+  return std::isalpha(static_cast<unsigned char>(c)) || c == '_';
 }
 bool is_word_char(char c) {
-  return is_letter(c) || is_digit(c) || c == '_' || c == '.' || c == '-' || c == '/' || c == '+';
+  return std::isalnum(static_cast<unsigned char>(c)) || (c && std::strchr("_.-/+", c));
 }
 bool is_number_char(char c) {
-  return is_digit(c) || c == '.' || c == '-' || c == '+' || c == 'e' || c == 'E';
+  return std::isdigit(static_cast<unsigned char>(c)) || (c && std::strchr(".-+eE", c));
 }
 // Where a bare token ends: blanks, a comment, a string or a continuation.
 bool ends_bare(char c) {
@@ -59,20 +57,9 @@ bool ends_bare(char c) {
 size_t text_char_length(const std::string& s, size_t i) {
   const auto c = static_cast<unsigned char>(s[i]);
   if (c < 0x80) return (c >= 0x20 && c != 0x7f) || c == '\t' || c == '\r' || c == '\n' ? 1 : 0;
-  size_t n;
-  unsigned cp;
-  if (c >= 0xc2 && c <= 0xdf) {
-    n = 2;
-    cp = c & 0x1f;
-  } else if (c >= 0xe0 && c <= 0xef) {
-    n = 3;
-    cp = c & 0x0f;
-  } else if (c >= 0xf0 && c <= 0xf4) {
-    n = 4;
-    cp = c & 0x07;
-  } else
-    return 0;
-  if (i + n > s.size()) return 0;
+  const size_t n = c < 0xc2 ? 0 : c < 0xe0 ? 2 : c < 0xf0 ? 3 : c < 0xf5 ? 4 : 0;  // lead byte
+  unsigned cp = c & (0x7f >> n);
+  if (n == 0 || i + n > s.size()) return 0;
   for (size_t k = 1; k < n; ++k) {
     const auto b = static_cast<unsigned char>(s[i + k]);
     if ((b & 0xc0) != 0x80) return 0;
@@ -180,7 +167,7 @@ class Lexer {
         if (!ok(t.text[k])) return static_cast<int>(k);
       return -1;
     };
-    if (is_letter(t.text[0]) || t.text[0] == '_') {
+    if (is_word_start(t.text[0])) {
       if (const int k = bad_char(is_word_char); k >= 0)
         throw InputError(SourceLoc{path_, t.loc.line, t.loc.col + k},
                          "unexpected character in word '" + t.text +

@@ -119,17 +119,16 @@ void parse_key(Cursor& c, const ParamSpec& spec, const RecordShape& shape) {
       parse_numbers(c, *d, key, e);
       break;
     case ParamType::String:  // a bare word is also accepted: `Output dir out`
-      if (!t || t->kind == Token::Kind::Number)
-        c.fail(key.loc, "key '" + d->name + "' expects a string, got " + c.found());
-      e.text = t->text;
-      ++c.pos;
-      break;
     case ParamType::Word: {
-      const std::string one_of = d->choices.empty() ? "a word" : "one of " + join(d->choices);
-      if (!t || t->kind != Token::Kind::Word)
-        c.fail(key.loc, "key '" + d->name + "' expects " + one_of + ", got " + c.found());
-      if (!d->choices.empty() && std::find(d->choices.begin(), d->choices.end(), t->text) == d->choices.end())
-        c.fail(t->loc, "key '" + d->name + "' expects " + one_of + ", got '" + t->text + "'" +
+      const bool word = d->type == ParamType::Word;
+      const std::string expected = !word                ? "a string"
+                                   : d->choices.empty() ? "a word"
+                                                        : "one of " + join(d->choices);
+      if (!t || t->kind == Token::Kind::Number || (word && t->kind != Token::Kind::Word))
+        c.fail(key.loc, "key '" + d->name + "' expects " + expected + ", got " + c.found());
+      if (word && !d->choices.empty() &&
+          std::find(d->choices.begin(), d->choices.end(), t->text) == d->choices.end())
+        c.fail(t->loc, "key '" + d->name + "' expects " + expected + ", got '" + t->text + "'" +
                            did_you_mean(t->text, d->choices));
       e.text = t->text;
       ++c.pos;
@@ -252,12 +251,17 @@ bool ParamValues::given(const std::string& name) const {
   return has(name) && entries_.at(name).given;
 }
 
+// real() and integer() read one value; a multi-valued parameter needs reals()/integers().
+static double single(const ParamValues::Entry& e, const std::string& name, const char* plural) {
+  if (e.numbers.size() != 1)
+    throw std::logic_error("parameter '" + name + "' has " + std::to_string(e.numbers.size()) +
+                           " values; use " + plural + "()");
+  return e.numbers[0];
+}
+
 double ParamValues::real(const std::string& name) const {
   expect(*this, name, {ParamType::Real}, "real");
-  const Entry& e = entry(name);
-  if (e.numbers.size() != 1)
-    throw std::logic_error("parameter '" + name + "' has several values; use reals()");
-  return e.numbers[0];
+  return single(entry(name), name, "reals");
 }
 
 std::vector<double> ParamValues::reals(const std::string& name) const {
@@ -267,17 +271,13 @@ std::vector<double> ParamValues::reals(const std::string& name) const {
 
 long ParamValues::integer(const std::string& name) const {
   expect(*this, name, {ParamType::Int}, "integer");
-  const Entry& e = entry(name);
-  if (e.numbers.size() != 1)
-    throw std::logic_error("parameter '" + name + "' has several values; use integers()");
-  return static_cast<long>(e.numbers[0]);
+  return static_cast<long>(single(entry(name), name, "integers"));
 }
 
 std::vector<long> ParamValues::integers(const std::string& name) const {
   expect(*this, name, {ParamType::Int}, "integers");
-  std::vector<long> out;
-  for (double x : entry(name).numbers) out.push_back(static_cast<long>(x));
-  return out;
+  const auto& x = entry(name).numbers;
+  return std::vector<long>(x.begin(), x.end());
 }
 
 const std::string& ParamValues::string(const std::string& name) const {
