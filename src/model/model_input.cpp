@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <set>
 
+#include "packing/generator.hpp"
 #include "packing/packing_io.hpp"
 #include "registry/analysis_registry.hpp"
 #include "registry/element_registry.hpp"
@@ -211,7 +212,13 @@ ModelInput read_model_input(const Deck& deck, const TextFileReader& read_file) {
       in.packing = parse_packing(read_file(path, v.loc("file")), path, cell);
       in.packing_source = path;
     } else {
-      throw v.error("generate", "packing generation is not available in this build");
+      GeneratorOptions opt;
+      opt.n = v.integer("n");
+      opt.seed = static_cast<std::uint64_t>(v.integer("seed"));
+      opt.radius = v.real("radius");
+      if (opt.n < 16) throw v.error("n", "the generator needs n >= 16");
+      in.packing = generate_packing(opt);
+      in.packing_source = "generated (n " + std::to_string(opt.n) + ", seed " + std::to_string(opt.seed) + ")";
     }
   } else if (!particles.empty()) {
     if (!cell) throw InputError(particles.front().second.record_loc(), "Particle records need a Cell record");
