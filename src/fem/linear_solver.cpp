@@ -112,6 +112,10 @@ PetscKSP make_linear_solver(const Model& m, Mat A, Mat P, std::string* descripti
   LF_PETSC(KSPSetOperators(ksp, A, P));
   LF_PETSC(KSPSetType(ksp, KSPCG));
   LF_PETSC(KSPSetTolerances(ksp, 1e-12, 1e-300, PETSC_DEFAULT, 2000));
+  // Converge on the true residual: the preconditioned one carries the
+  // zero-energy-mode components amplified by 1/ε, which never decay and would
+  // make CG iterate past convergence into a breakdown.
+  LF_PETSC(KSPSetNormType(ksp, KSP_NORM_UNPRECONDITIONED));
   PC pc;
   LF_PETSC(KSPGetPC(ksp, &pc));
   // A sparse direct factorisation is the fastest and most robust below ~10⁵ DOFs;
