@@ -1,0 +1,46 @@
+#pragma once
+/// Energy minimisation of soft spheres by FIRE (Bitzek et al. 2006, with the
+/// back-step of Guénolé et al. 2020): damped dynamics that mixes the velocity
+/// towards the force and resets on uphill motion.
+#include <cstdint>
+#include <functional>
+
+#include "packing/soft_spheres.hpp"
+
+namespace linkfem {
+
+struct FireOptions {
+  double dt0 = 0.05;          ///< first time step (units √(m/k) with σ ≈ 1)
+  double dt_max = 0.4;        ///< largest step; below the 2/√λ_max stability limit of a dense packing
+  double alpha0 = 0.1;        ///< initial mixing
+  double f_inc = 1.1, f_dec = 0.5, f_alpha = 0.99;
+  int n_delay = 5;            ///< downhill steps before dt may grow
+  /// Converged (jammed) when the rms force is below force_tol times the mean
+  /// contact force, which makes the test independent of the distance to jamming.
+  double force_tol = 1e-6;
+  /// Unjammed when the energy per particle falls below this (k = 1, σ ≈ 1):
+  /// overlaps of order 1e-10 σ, far below any jammed state the protocol keeps.
+  double unjammed_energy = 1e-20;
+  std::int64_t max_iterations = 2'000'000;
+  /// Stop early ("too soft") when the mean overlap of the contacts, in mean
+  /// diameters, falls below this: the packing is then so close to unjamming
+  /// that relaxing it further costs far more than compressing it a little.
+  /// 0: never.
+  double min_mean_overlap = 0;
+  /// Called every `report_every` iterations (progress), may be empty.
+  std::function<void(std::int64_t, const ForceSums&)> on_report;
+  std::int64_t report_every = 500;
+};
+
+struct FireResult {
+  ForceSums sums;               ///< at the last evaluation
+  std::int64_t iterations = 0;  ///< force evaluations
+  bool converged = false;       ///< jammed minimum reached within force_tol
+  bool unjammed = false;        ///< energy vanished: no jammed state at this φ
+  bool too_soft = false;        ///< stopped by min_mean_overlap
+};
+
+/// Minimise U at fixed box from the current positions (velocities reset).
+FireResult fire_minimize(SoftSpheres& s, const FireOptions& opt);
+
+}  // namespace linkfem

@@ -1,0 +1,39 @@
+#pragma once
+/// Verlet neighbour lists for spheres in a periodic box, built with a cell
+/// list: O(N) time and memory per build.
+#include <Eigen/Core>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+namespace linkfem {
+
+/// Full (both-way) neighbour lists in compressed rows: the neighbours of
+/// particle i are nbr[start[i] .. start[i+1]). Every pair closer than
+/// `cutoff` (centre distance, minimum image) at the time of the build is
+/// listed, in a fixed order, so force sums are reproducible.
+struct NeighborList {
+  std::vector<std::int64_t> start;  ///< N + 1 row offsets
+  std::vector<std::int32_t> nbr;    ///< neighbour indices
+  double cutoff = 0;                ///< build radius (length units of the positions)
+
+  /// Build for positions `x` in the periodic box [0, box) (positions must be
+  /// wrapped into the box). Requires cutoff < min(box)/2 so that the minimum
+  /// image is the only image in range. `threads` only changes the speed.
+  void build(const std::vector<Eigen::Vector3d>& x, const Eigen::Vector3d& box, double cutoff,
+             int threads);
+};
+
+/// Minimum-image difference x_j - x_i in a periodic box (any distance).
+inline Eigen::Vector3d min_image(const Eigen::Vector3d& d, const Eigen::Vector3d& box) {
+  return {d[0] - box[0] * std::nearbyint(d[0] / box[0]), d[1] - box[1] * std::nearbyint(d[1] / box[1]),
+          d[2] - box[2] * std::nearbyint(d[2] / box[2])};
+}
+
+/// Permutation that orders particles along a Morton (Z-order) curve of cells
+/// of side about `h`: neighbours in space become neighbours in memory, which
+/// keeps large packings in cache.
+std::vector<std::int32_t> morton_order(const std::vector<Eigen::Vector3d>& x,
+                                       const Eigen::Vector3d& box, double h);
+
+}  // namespace linkfem
