@@ -1,0 +1,58 @@
+"""Run a homogenization deck serially and on several ranks; D_e must agree.
+
+usage: check_mpi.py LINKFEM DECK OUTDIR NPS MPIEXEC [MPIEXEC ARGS...]
+NPS is a comma-separated list of rank counts, e.g. "2,3".
+The serial run is the reference; each parallel D_e must match it to a
+relative 1e-10 (Frobenius norm): the same linear systems are solved by the
+same direct factorisation, only distributed, so only rounding may differ.
+"""
+import json
+import os
+import subprocess
+import sys
+
+import numpy as np
+
+TOL = 1e-10
+
+
+def run(cmd):
+    print("+", " ".join(cmd), flush=True)
+    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    print(p.stdout)
+    if p.returncode != 0:
+        sys.exit(f"FAIL: exit code {p.returncode}")
+
+
+def load(outdir):
+    with open(os.path.join(outdir, "homogenization.json")) as f:
+        return json.load(f)
+
+
+def main():
+    exe, deck, outdir, nps = sys.argv[1:5]
+    mpiexec = sys.argv[5:]
+    serial_dir = os.path.join(outdir, "np1")
+    run([exe, deck, "-o", serial_dir])
+    ref = load(serial_dir)
+    D1 = np.array(ref["D"])
+    ok = True
+    for np_ in [int(s) for s in nps.split(",")]:
+        d = os.path.join(outdir, f"np{np_}")
+        run(mpiexec + ["-n", str(np_), exe, deck, "-o", d])
+        res = load(d)
+        Dn = np.array(res["D"])
+        err = np.linalg.norm(Dn - D1) / np.linalg.norm(D1)
+        print(f"np {np_}: relative difference of D_e to serial {err:.3e} (tolerance {TOL:g})")
+        for key in ("n_particles", "n_links", "n_rattlers", "zero_energy_modes"):
+            if res[key] != ref[key]:
+                print(f"FAIL: {key} {res[key]} on {np_} ranks, {ref[key]} serially")
+                ok = False
+        if not err < TOL:
+            print("FAIL: D_e differs from the serial result")
+            ok = False
+    sys.exit(0 if ok else 1)
+
+
+if __name__ == "__main__":
+    main()
