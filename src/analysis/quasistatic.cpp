@@ -1,0 +1,377 @@
+#include "analysis/quasistatic.hpp"
+
+#include <mpi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "elements/particle_link.hpp"
+#include "fem/linear_solver.hpp"
+
+namespace linkfem {
+
+namespace {
+
+/// Index of a named history variable of a material, or -1.
+int slot_of(const LinkMaterial& m, const std::string& name) {
+  const auto names = m.history_names();
+  for (size_t i = 0; i < names.size(); ++i)
+    if (names[i] == name) return int(i);
+  return -1;
+}
+
+bool is_power_of_two_multiple(double lambda, double unit) {
+  const double q = lambda / unit;
+  return std::abs(q - std::round(q)) < 1e-9;
+}
+
+}  // namespace
+
+QuasiStaticSolver::QuasiStaticSolver(const Model& model, QuasiStaticSettings settings)
+    : model_(model), settings_(settings), history_(model) {
+  assembler_ = std::make_unique<Assembler>(model_, history_);
+  e0_ = PetscInt(kDofsPerNode * model_.control_node);
+  for (int r = 0; r + 1 < int(model_.node_begin.size()); ++r)
+    if (model_.control_node >= model_.node_begin[r] && model_.control_node < model_.node_begin[r + 1])
+      control_owner_ = r;
+
+  Kg_ = assembler_->create_matrix();
+  // The consistent tangent of a damaged, plastic link is not symmetric.
+  LF_PETSC(MatSetOption(Kg_, MAT_SYMMETRY_ETERNAL, PETSC_FALSE));
+  LF_PETSC(MatSetOption(Kg_, MAT_SYMMETRIC, PETSC_FALSE));
+  x_ = assembler_->create_vector();
+  xc_ = assembler_->create_vector();
+  u_ = assembler_->create_vector();
+  fint_ = assembler_->create_vector();
+  xbar_ = assembler_->create_vector();
+  work_ = assembler_->create_vector();
+  LF_PETSC(VecZeroEntries(x_));
+  LF_PETSC(VecZeroEntries(xc_));
+  LF_PETSC(VecZeroEntries(u_));
+  LF_PETSC(VecZeroEntries(xbar_));
+
+  // The elastic stiffness at u = 0 gives the stabilisation shift (MODEL.md §1:
+  // zero-energy modes; it stays fixed, so the preconditioner is scale-consistent
+  // through the whole softening) and the diagonal of the prescribed rows.
+  assembler_->assemble(u_, nullptr, Kg_, TangentKind::Elastic);
+  {
+    const Constraints c = make_constraints(model_, {}, Kg_);
+    diag_ = c.diagonal;
+    PetscMat Kc = constrained_copy(Kg_, c);
+    PetscMat P0 = stabilised_copy(model_, Kg_, Kc, c, settings_.stabilization);
+    PetscVec dk;
+    LF_PETSC(MatCreateVecs(Kg_, shift_.out(), dk.out()));
+    LF_PETSC(MatGetDiagonal(P0, shift_));
+    LF_PETSC(MatGetDiagonal(Kc, dk));
+    LF_PETSC(VecAXPY(shift_, -1.0, dk));
+  }
+
+  // M = blockdiag(I, R): identity except the 6×6 control block (kept dense in
+  // the pattern so that every frame fits the same structure).
+  {
+    PetscInt lo, hi, N;
+    LF_PETSC(MatGetOwnershipRange(Kg_, &lo, &hi));
+    LF_PETSC(MatGetSize(Kg_, &N, nullptr));
+    LF_PETSC(MatCreateAIJ(model_.comm, hi - lo, hi - lo, N, N, 6, nullptr, 6, nullptr, M_.out()));
+    LF_PETSC(MatSetOption(M_, MAT_IGNORE_ZERO_ENTRIES, PETSC_FALSE));
+    for (PetscInt r = lo; r < hi; ++r)
+      if (r < e0_) LF_PETSC(MatSetValue(M_, r, r, 1.0, INSERT_VALUES));
+    if (e0_ >= lo && e0_ < hi) {
+      PetscInt idx[6];
+      double one[36];
+      for (int i = 0; i < 6; ++i) idx[i] = e0_ + i;
+      for (int i = 0; i < 36; ++i) one[i] = (i % 7 == 0) ? 1.0 : 0.0;
+      LF_PETSC(MatSetValues(M_, 6, idx, 6, idx, one, INSERT_VALUES));
+    }
+    LF_PETSC(MatAssemblyBegin(M_, MAT_FINAL_ASSEMBLY));
+    LF_PETSC(MatAssemblyEnd(M_, MAT_FINAL_ASSEMBLY));
+  }
+  LF_PETSC(MatPtAP(Kg_, M_, MAT_INITIAL_MATRIX, 1.0, Kr_.out()));
+  LF_PETSC(MatDuplicate(Kr_, MAT_COPY_VALUES, J_.out()));
+  LF_PETSC(MatDuplicate(Kr_, MAT_COPY_VALUES, P_.out()));
+  for (Mat A : {J_.get(), P_.get()}) {
+    LF_PETSC(MatSetOption(A, MAT_KEEP_NONZERO_PATTERN, PETSC_TRUE));
+    LF_PETSC(MatSetOption(A, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE));
+  }
+
+  // SNES: Newton with line search; GMRES preconditioned by a direct factorisation
+  // of the stabilised Jacobian (nonsymmetric consistent tangent, indefinite
+  // after the peak). Command-line options override all of it.
+  LF_PETSC(SNESCreate(model_.comm, snes_.out()));
+  LF_PETSC(SNESSetType(snes_, SNESNEWTONLS));
+  LF_PETSC(SNESSetFunction(snes_, nullptr, &QuasiStaticSolver::form_function, this));
+  LF_PETSC(SNESSetJacobian(snes_, J_, P_, &QuasiStaticSolver::form_jacobian, this));
+  KSP ksp;
+  LF_PETSC(SNESGetKSP(snes_, &ksp));
+  LF_PETSC(KSPSetType(ksp, KSPGMRES));
+  LF_PETSC(KSPSetTolerances(ksp, 1e-10, 1e-300, PETSC_DEFAULT, 500));
+  PC pc;
+  LF_PETSC(KSPGetPC(ksp, &pc));
+  LF_PETSC(PCSetType(pc, PCLU));
+#if defined(PETSC_HAVE_MUMPS)
+  LF_PETSC(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
+#endif
+}
+
+QuasiStaticSolver::~QuasiStaticSolver() = default;
+
+std::string QuasiStaticSolver::solver_description() const {
+  SNESType st;
+  LF_PETSC(SNESGetType(snes_, &st));
+  KSP ksp;
+  LF_PETSC(SNESGetKSP(snes_, &ksp));
+  KSPType kt;
+  LF_PETSC(KSPGetType(ksp, &kt));
+  PC pc;
+  LF_PETSC(KSPGetPC(ksp, &pc));
+  PCType pt;
+  LF_PETSC(PCGetType(pc, &pt));
+  return std::string(st) + " / " + kt + " + " + pt;
+}
+
+Vec6 QuasiStaticSolver::control_values(Vec v) const {
+  Vec6 e = Vec6::Zero();
+  if (model_.rank() == control_owner_) {
+    PetscInt idx[6];
+    for (int i = 0; i < 6; ++i) idx[i] = e0_ + i;
+    LF_PETSC(VecGetValues(v, 6, idx, e.data()));
+  }
+  MPI_Bcast(e.data(), 6, MPI_DOUBLE, control_owner_, model_.comm);
+  return e;
+}
+
+void QuasiStaticSolver::set_control_values(Vec v, const Vec6& e, const std::vector<int>& which) {
+  if (model_.rank() == control_owner_) {
+    PetscScalar* a;
+    PetscInt lo;
+    LF_PETSC(VecGetOwnershipRange(v, &lo, nullptr));
+    LF_PETSC(VecGetArray(v, &a));
+    for (int i : which) a[e0_ + i - lo] = e[i];
+    LF_PETSC(VecRestoreArray(v, &a));
+  }
+}
+
+void QuasiStaticSolver::set_frame(const LoadFrame& f) {
+  frame_ = f;
+  if (model_.rank() == control_owner_) {
+    PetscInt idx[6];
+    for (int i = 0; i < 6; ++i) idx[i] = e0_ + i;
+    Eigen::Matrix<double, 6, 6, Eigen::RowMajor> R = f.R;
+    LF_PETSC(MatSetValues(M_, 6, idx, 6, idx, R.data(), INSERT_VALUES));
+  }
+  LF_PETSC(MatAssemblyBegin(M_, MAT_FINAL_ASSEMBLY));
+  LF_PETSC(MatAssemblyEnd(M_, MAT_FINAL_ASSEMBLY));
+  // Prescribed rows: the pinned translations and the driven frame strain(s).
+  std::vector<int> driven;
+  if (f.driven < 0) driven = {0, 1, 2, 3, 4, 5};
+  else driven = {f.driven};
+  rows_ = make_constraints(model_, driven, Kg_).rows;
+  // The frame variables of the current state: ε' = R⁻¹ E.
+  const Vec6 E = control_values(u_);
+  const Vec6 eps = f.R.fullPivLu().solve(E);
+  LF_PETSC(VecCopy(u_, xc_));
+  set_control_values(xc_, eps, {0, 1, 2, 3, 4, 5});
+}
+
+void QuasiStaticSolver::residual(Vec x, Vec F) {
+  LF_PETSC(MatMult(M_, x, work_));
+  if (!assembler_->assemble(work_, fint_, nullptr, settings_.tangent)) throw std::domain_error("inadmissible");
+  LF_PETSC(MatMultTranspose(M_, fint_, F));
+  PetscScalar* f;
+  const PetscScalar *xa, *xb;
+  PetscInt lo;
+  LF_PETSC(VecGetOwnershipRange(F, &lo, nullptr));
+  LF_PETSC(VecGetArray(F, &f));
+  LF_PETSC(VecGetArrayRead(x, &xa));
+  LF_PETSC(VecGetArrayRead(xbar_, &xb));
+  for (PetscInt r : rows_) f[r - lo] = diag_ * (xa[r - lo] - xb[r - lo]);
+  LF_PETSC(VecRestoreArrayRead(xbar_, &xb));
+  LF_PETSC(VecRestoreArrayRead(x, &xa));
+  LF_PETSC(VecRestoreArray(F, &f));
+}
+
+void QuasiStaticSolver::jacobian(Vec x, Mat J, Mat P) {
+  LF_PETSC(MatMult(M_, x, work_));
+  assembler_->assemble(work_, nullptr, Kg_, settings_.tangent);
+  Mat kr = Kr_.get();
+  LF_PETSC(MatPtAP(Kg_, M_, MAT_REUSE_MATRIX, 1.0, &kr));
+  LF_PETSC(MatCopy(Kr_, J, SAME_NONZERO_PATTERN));
+  LF_PETSC(MatZeroRowsColumns(J, PetscInt(rows_.size()), rows_.data(), diag_, nullptr, nullptr));
+  if (P != J) {
+    LF_PETSC(MatCopy(J, P, SAME_NONZERO_PATTERN));
+    LF_PETSC(MatDiagonalSet(P, shift_, ADD_VALUES));
+  }
+}
+
+PetscErrorCode QuasiStaticSolver::form_function(SNES snes, Vec x, Vec F, void* ctx) {
+  auto* self = static_cast<QuasiStaticSolver*>(ctx);
+  try {
+    self->residual(x, F);
+  } catch (const std::domain_error&) {
+    PetscCall(SNESSetFunctionDomainError(snes));
+  } catch (const std::exception& e) {
+    SETERRQ(self->model_.comm, PETSC_ERR_LIB, "%s", e.what());
+  }
+  return 0;
+}
+
+PetscErrorCode QuasiStaticSolver::form_jacobian(SNES, Vec x, Mat J, Mat P, void* ctx) {
+  auto* self = static_cast<QuasiStaticSolver*>(ctx);
+  try {
+    self->jacobian(x, J, P);
+  } catch (const std::exception& e) {
+    SETERRQ(self->model_.comm, PETSC_ERR_LIB, "%s", e.what());
+  }
+  return 0;
+}
+
+StepResult QuasiStaticSolver::evaluate_state(Vec u) {
+  StepResult r;
+  assembler_->assemble(u, fint_, nullptr, settings_.tangent);
+  r.E = control_values(u);
+  r.S = control_values(fint_) / model_.volume;
+  r.S_frame = frame_.R.transpose() * r.S;
+  double acc[3] = {0, 0, 0};  // stored energy, damaged, broken
+  assembler_->for_each_link(u, [&](const LinkState& ls) {
+    const auto& pl = ls.link->element->link();
+    const double* h = history_.trial(ls.index);
+    const int kOm = slot_of(*ls.link->material, "omega");
+    const int kS1 = slot_of(*ls.link->material, "eps_sp1"), kS2 = slot_of(*ls.link->material, "eps_sp2");
+    Vec3 el = ls.strain;
+    if (kS1 >= 0) el[1] -= h[kS1];
+    if (kS2 >= 0) el[2] -= h[kS2];
+    acc[0] += 0.5 * pl.area() * pl.length() * ls.stress.dot(el);
+    if (kOm >= 0 && h[kOm] > 0) acc[1] += 1;
+    if (kOm >= 0 && h[kOm] > 0.99) acc[2] += 1;
+  });
+  MPI_Allreduce(MPI_IN_PLACE, acc, 3, MPI_DOUBLE, MPI_SUM, model_.comm);
+  r.w_stored = acc[0] / model_.volume;
+  r.n_damaged = long(acc[1]);
+  r.n_broken = long(acc[2]);
+  return r;
+}
+
+QuasiStaticOutcome QuasiStaticSolver::run(const std::vector<LoadSegment>& segments,
+                                          const std::function<void(const StepResult&)>& on_step,
+                                          std::string* message) {
+  // Residual tolerance: a fraction of the force a typical link carries at the
+  // largest strain of the load path (the residual rows are forces, or stress × V
+  // on the free control rows).
+  double kmax = 0, area = 0, emax = 0;
+  for (const auto& l : model_.links) {
+    kmax = std::max(kmax, l.material->elastic_stiffness()(0, 0));
+    area = std::max(area, l.element->link().area());
+  }
+  MPI_Allreduce(MPI_IN_PLACE, &kmax, 1, MPI_DOUBLE, MPI_MAX, model_.comm);
+  MPI_Allreduce(MPI_IN_PLACE, &area, 1, MPI_DOUBLE, MPI_MAX, model_.comm);
+  for (const auto& s : segments) emax = std::max({emax, std::abs(s.target), s.target_all.cwiseAbs().maxCoeff()});
+  const double f_scale = kmax * area * (emax > 0 ? emax : 1.0);
+  LF_PETSC(SNESSetTolerances(snes_, 1e-10 * f_scale, 1e-9, 1e-14, 25, 100000));
+  LF_PETSC(SNESSetFromOptions(snes_));
+
+  StepResult last = evaluate_state(u_);
+  long step = 0;
+  for (size_t si = 0; si < segments.size(); ++si) {
+    const LoadSegment& seg = segments[si];
+    set_frame(seg.frame);
+    const Vec6 eps_start = control_values(xc_);
+    const double a0 = seg.frame.driven >= 0 ? eps_start[seg.frame.driven] : 0.0;
+    const double dl = 1.0 / double(seg.steps);  // nominal increment of λ ∈ [0, 1]
+    const bool loading = seg.frame.driven >= 0 && std::abs(seg.target) > std::abs(a0);
+    double peak = 0;
+    double lambda = 0, factor = std::min(1.0, settings_.control.max_factor);
+    int easy = 0, cuts = 0;
+    bool forced_done = false;
+    while (lambda < 1.0 - 1e-12) {
+      const double lam_next = std::min(1.0, lambda + factor * dl);
+      // Predictor: the committed state with the new prescribed values.
+      Vec6 target = Vec6::Zero();
+      std::vector<int> which;
+      if (seg.frame.driven >= 0) {
+        target[seg.frame.driven] = a0 + lam_next * (seg.target - a0);
+        which = {seg.frame.driven};
+      } else {
+        target = eps_start + lam_next * (seg.target_all - eps_start);
+        which = {0, 1, 2, 3, 4, 5};
+      }
+      LF_PETSC(VecCopy(xc_, x_));
+      set_control_values(x_, target, which);
+      LF_PETSC(VecCopy(x_, xbar_));
+      history_.rollback();
+      LF_PETSC(SNESSolve(snes_, nullptr, x_));
+      SNESConvergedReason reason;
+      LF_PETSC(SNESGetConvergedReason(snes_, &reason));
+      PetscInt its = 0, lits = 0;
+      LF_PETSC(SNESGetIterationNumber(snes_, &its));
+      LF_PETSC(SNESGetLinearSolveIterations(snes_, &lits));
+      const bool forced = settings_.control.force_cut_step == step + 1 && !forced_done;
+      if (reason <= 0 || forced) {
+        forced_done = forced_done || forced;
+        history_.rollback();
+        ++cuts;
+        factor *= 0.5;
+        easy = 0;
+        if (factor < settings_.control.min_factor * (1 - 1e-12)) {
+          if (message)
+            *message = "step " + std::to_string(step + 1) + " of load segment " + std::to_string(si + 1) +
+                       " (line " + std::to_string(seg.loc.line) + ") did not converge (" +
+                       SNESConvergedReasons[reason] + ") even with the minimum step " +
+                       std::to_string(settings_.control.min_factor) + " x the nominal increment";
+          return QuasiStaticOutcome::StepTooSmall;
+        }
+        continue;
+      }
+      // Accepted: the state at x, committed.
+      LF_PETSC(MatMult(M_, x_, u_));
+      StepResult r = evaluate_state(u_);
+      history_.commit();
+      LF_PETSC(VecCopy(x_, xc_));
+      ++step;
+      r.step = step;
+      r.segment = int(si + 1);
+      r.w_ext = last.w_ext + 0.5 * (last.S + r.S).dot(r.E - last.E);
+      r.dissipated = r.w_ext - r.w_stored;
+      if (seg.frame.driven >= 0) {
+        r.E_load = control_values(x_)[seg.frame.driven];
+        r.S_load = r.S_frame[seg.frame.driven];
+        r.increment = (lam_next - lambda) * (seg.target - a0);
+      } else {
+        Eigen::Index kmaxi = 0;
+        (seg.target_all - eps_start).cwiseAbs().maxCoeff(&kmaxi);
+        r.E_load = r.E[kmaxi];
+        r.S_load = r.S[kmaxi];
+        r.increment = (lam_next - lambda) * (seg.target_all - eps_start).norm();
+      }
+      r.snes_its = int(its);
+      r.ksp_its = int(lits);
+      r.cuts = cuts;
+      r.reason = SNESConvergedReasons[reason];
+      on_step(r);
+      last = r;
+      lambda = lam_next;
+      cuts = 0;
+      // Growth: double after a run of easy steps, staying on the grid of the
+      // doubled step so that the nominal load levels are always reached exactly.
+      easy = its <= settings_.control.easy_iterations ? easy + 1 : 0;
+      if (easy >= settings_.control.grow_after && 2 * factor <= settings_.control.max_factor * (1 + 1e-12) &&
+          is_power_of_two_multiple(lambda, 2 * factor * dl)) {
+        factor *= 2;
+        easy = 0;
+      }
+      if (loading) {
+        peak = std::max(peak, std::abs(r.S_load));
+        if (settings_.stop_ratio > 0 && peak > 0 && std::abs(r.S_load) < settings_.stop_ratio * peak &&
+            r.n_damaged > 0) {
+          if (message)
+            *message = "load segment " + std::to_string(si + 1) + ": |S_load| fell below " +
+                       std::to_string(settings_.stop_ratio) + " x its peak " + std::to_string(peak);
+          return QuasiStaticOutcome::Stopped;
+        }
+      }
+    }
+  }
+  return QuasiStaticOutcome::Completed;
+}
+
+}  // namespace linkfem

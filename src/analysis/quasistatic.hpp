@@ -1,0 +1,120 @@
+#pragma once
+/// Quasi-static incremental analysis (MODEL.md §5–6): load segments under
+/// mixed macroscopic control in a rotated frame, each step solved by PETSc SNES
+/// (Newton with line search by default; every -snes_/-ksp_/-pc_ option applies),
+/// with adaptive step cutting and growth. No inertia, no damping.
+///
+/// Unknowns: x = (particle DOFs, frame strains ε'), the global strains being
+/// E = R ε' (load_frame.hpp). With M = blockdiag(I, R): u = M x, the residual is
+/// F(x) = Mᵀ f_int(M x) (its control rows are V·S' = V·Rᵀ S, the frame stress)
+/// and the Jacobian Mᵀ K M (MatPtAP). Prescribed DOFs (pinned translations, the
+/// driven frame strain) are rows diag·(x_i − x̄_i); the step's initial guess
+/// already satisfies them, so their columns are zeroed as well (the Newton
+/// update of a prescribed DOF is zero) and K's symmetry is kept. The free
+/// frame-stress rows are solved to zero: that is the mixed control.
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "analysis/load_frame.hpp"
+#include "fem/assembler.hpp"
+#include "fem/history.hpp"
+#include "util/error.hpp"
+
+namespace linkfem {
+
+/// One load segment: from the current state, the driven frame strain moves
+/// linearly to `target` in `steps` equal increments (or, when frame.driven is
+/// -1, all six global strains move linearly to `target_all`).
+struct LoadSegment {
+  LoadFrame frame;
+  double target = 0;               ///< driven frame strain at the end (engineering shear)
+  Vec6 target_all = Vec6::Zero();  ///< global E at the end (frame.driven == -1)
+  long steps = 1;
+  SourceLoc loc;
+};
+
+struct StepControl {
+  double min_factor = 1.0 / 1024;  ///< smallest step, as a fraction of the nominal increment
+  double max_factor = 1.0;         ///< largest step (a power of 2)
+  int easy_iterations = 4;         ///< a step with at most this many Newton iterations is easy
+  int grow_after = 2;              ///< consecutive easy steps before the step doubles
+  long force_cut_step = 0;         ///< step number whose first attempt is rejected (testing); 0: none
+};
+
+struct QuasiStaticSettings {
+  TangentKind tangent = TangentKind::Consistent;
+  StepControl control;
+  /// Stop a loading segment once |S_load| < stop_ratio · its peak (0: run to the target).
+  double stop_ratio = 0;
+  double stabilization = 1e-8;  ///< see stabilised_copy()
+};
+
+/// What is known after a committed step. Energies are per unit cell volume.
+struct StepResult {
+  long step = 0;
+  int segment = 0;
+  Vec6 E = Vec6::Zero();  ///< global macroscopic strain (Voigt, engineering shear)
+  Vec6 S = Vec6::Zero();  ///< global macroscopic stress (reactions on E / V)
+  Vec6 S_frame = Vec6::Zero();  ///< Rᵀ S, stress in the load frame
+  double E_load = 0, S_load = 0;  ///< driven component in the load frame
+  double w_ext = 0;      ///< ∫ S·dE (trapezoidal in the steps)
+  double w_stored = 0;   ///< recoverable energy Σ ½ A L (σ_N ε_N + σ_S·(ε_S − ε_Sp)) / V
+  double dissipated = 0; ///< w_ext − w_stored
+  long n_damaged = 0;    ///< links with ω > 0
+  long n_broken = 0;     ///< links with ω > 0.99
+  int snes_its = 0, ksp_its = 0;
+  int cuts = 0;          ///< rejected attempts before this step was accepted
+  double increment = 0;  ///< applied increment of the driven value (or |ΔE|)
+  std::string reason;    ///< SNES converged reason
+};
+
+enum class QuasiStaticOutcome { Completed, Stopped, StepTooSmall };
+
+class QuasiStaticSolver {
+ public:
+  /// Collective. Builds the matrices and the SNES (options prefix none).
+  QuasiStaticSolver(const Model& model, QuasiStaticSettings settings);
+  ~QuasiStaticSolver();
+
+  /// Run the segments in order. on_step runs on all ranks after every
+  /// committed step (history committed, solution current). Returns how it
+  /// ended; `message` says why when it did not complete.
+  QuasiStaticOutcome run(const std::vector<LoadSegment>& segments,
+                         const std::function<void(const StepResult&)>& on_step, std::string* message);
+
+  const Model& model() const { return model_; }
+  Assembler& assembler() { return *assembler_; }
+  HistoryStore& history() { return history_; }
+  /// Global displacement vector u = M x of the last committed step.
+  Vec displacement() const { return u_; }
+  /// Description of the SNES/KSP/PC in use.
+  std::string solver_description() const;
+
+ private:
+  static PetscErrorCode form_function(SNES, Vec x, Vec F, void* ctx);
+  static PetscErrorCode form_jacobian(SNES, Vec x, Mat J, Mat P, void* ctx);
+  void residual(Vec x, Vec F);
+  void jacobian(Vec x, Mat J, Mat P);
+  void set_frame(const LoadFrame& f);
+  Vec6 control_values(Vec v) const;  // the 6 control-node entries, on all ranks
+  void set_control_values(Vec v, const Vec6& e, const std::vector<int>& which);
+  StepResult evaluate_state(Vec u);
+
+  const Model& model_;
+  QuasiStaticSettings settings_;
+  HistoryStore history_;
+  std::unique_ptr<Assembler> assembler_;
+  PetscMat Kg_, M_, Kr_, J_, P_;
+  PetscVec x_, xc_, u_, fint_, shift_, xbar_, work_;
+  PetscSNES snes_;
+  std::vector<PetscInt> rows_;  // prescribed rows (this rank)
+  double diag_ = 1.0;
+  int control_owner_ = 0;
+  PetscInt e0_ = 0;
+  LoadFrame frame_;
+  bool kr_ready_ = false;
+};
+
+}  // namespace linkfem
