@@ -1,10 +1,11 @@
-// `linkfem DECK [-o OUTDIR] [--max-input-mb N] [PETSc options]`
+// `linkfem DECK [-o OUTDIR] [--plugin LIB]... [--max-input-mb N] [PETSc options]`
 #include <petscsys.h>
 
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "app/collective_io.hpp"
 #include "app/commands.hpp"
@@ -12,6 +13,7 @@
 #include "model/build_model.hpp"
 #include "model/model_input.hpp"
 #include "registry/analysis_registry.hpp"
+#include "registry/plugin_loader.hpp"
 
 namespace linkfem {
 
@@ -21,6 +23,7 @@ struct CommandLine {
   std::string deck;
   std::string output_dir;  // overrides the deck's Output dir
   size_t max_input_bytes = size_t(256) << 20;
+  std::vector<std::string> plugins;  // --plugin, loaded before the deck's own Plugin records
 };
 
 /// Our own options; everything else is left to PETSc's options database.
@@ -34,6 +37,8 @@ CommandLine parse_command_line(int argc, char** argv) {
     };
     if (s == "-o" || s == "--output") {
       cl.output_dir = next();
+    } else if (s == "--plugin") {
+      cl.plugins.push_back(next());
     } else if (s == "--max-input-mb") {
       const std::string v = next();
       char* end = nullptr;
@@ -49,8 +54,20 @@ CommandLine parse_command_line(int argc, char** argv) {
       throw InputError("unexpected argument '" + s + "' (the deck is '" + cl.deck + "')");
     }
   }
-  if (cl.deck.empty()) throw InputError("no deck given (usage: linkfem DECK [-o OUTDIR] [PETSc options])");
+  if (cl.deck.empty())
+    throw InputError("no deck given (usage: linkfem DECK [-o OUTDIR] [--plugin LIB]... [PETSc options])");
   return cl;
+}
+
+/// -linkfem_partition metis|contiguous (default metis).
+PartitionMethod partition_method_from_options() {
+  char value[64] = "metis";
+  PetscBool set = PETSC_FALSE;
+  PetscOptionsGetString(nullptr, nullptr, "-linkfem_partition", value, sizeof value, &set);
+  const std::string v = value;
+  if (v == "metis") return PartitionMethod::Metis;
+  if (v == "contiguous") return PartitionMethod::Contiguous;
+  throw InputError("-linkfem_partition expects 'metis' or 'contiguous', got '" + v + "'");
 }
 
 int run(int argc, char** argv, bool root) {
@@ -63,12 +80,14 @@ int run(int argc, char** argv, bool root) {
   const auto reader = [&](const std::string& path, const SourceLoc& where) {
     return read_file_collective(path, where, cl.max_input_bytes, PETSC_COMM_WORLD);
   };
+  // Relative to the working directory, then LINKFEM_PLUGIN_PATH.
+  for (const auto& p : cl.plugins) find_and_load_plugin(p, "", SourceLoc{});
   const ModelInput input = read_model_input(deck, reader);
   const AnalysisFactory* analysis = AnalysisRegistry::instance().find(input.analysis);
   auto runner = analysis->prepare(input);  // validates the analysis' own records
   const double t_read = MPI_Wtime();
 
-  Model model = build_model(input, PETSC_COMM_WORLD);
+  Model model = build_model(input, PETSC_COMM_WORLD, partition_method_from_options());
   const double t_model = MPI_Wtime();
 
   RunContext ctx{model, input, cl.output_dir.empty() ? input.output_dir : cl.output_dir, root, {}};
@@ -86,7 +105,7 @@ int run(int argc, char** argv, bool root) {
 }  // namespace
 
 int run_deck_command(int argc, char** argv) {
-  static const char help[] = "linkfem DECK [-o OUTDIR] [--max-input-mb N] [PETSc options]\n";
+  static const char help[] = "linkfem DECK [-o OUTDIR] [--plugin LIB] [--max-input-mb N] [PETSc options]\n";
   if (PetscInitialize(&argc, &argv, nullptr, help) != 0) return 3;
   int rank = 0;
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank);

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <algorithm>
+
 #include "model/link_search.hpp"
 #include "model/rattlers.hpp"
 #include "registry/element_registry.hpp"
@@ -45,7 +47,7 @@ std::vector<GraphLink> links_of(const ModelInput& in) {
 
 }  // namespace
 
-Model build_model(const ModelInput& in, MPI_Comm comm) {
+Model build_model(const ModelInput& in, MPI_Comm comm, PartitionMethod method) {
   int rank = 0, size = 1;
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &size);
@@ -56,12 +58,11 @@ Model build_model(const ModelInput& in, MPI_Comm comm) {
   std::vector<LinkEdge> edges;
   edges.reserve(graph.size());
   for (const auto& g : graph) edges.push_back(g.edge);
-  // remove_rattlers keeps the order of surviving edges: re-pair them with their data.
-  std::vector<LinkEdge> kept = edges;
-  const RattlerReport rattlers = remove_rattlers(n_in, kept);
-  {
+  const size_t n_found = edges.size();
+  const RattlerReport rattlers = remove_rattlers(n_in, edges);
+  {  // keep the links whose both ends survived, with their material and area
     std::vector<GraphLink> g2;
-    g2.reserve(kept.size());
+    g2.reserve(edges.size());
     for (const auto& g : graph)
       if (rattlers.active[g.edge.i] && rattlers.active[g.edge.j]) g2.push_back(g);
     graph.swap(g2);
@@ -69,7 +70,7 @@ Model build_model(const ModelInput& in, MPI_Comm comm) {
   if (graph.empty()) {
     const std::string why = in.links_rule ? "at interaction ratio " + std::to_string(in.links_rule->ratio) : "";
     throw InputError(in.links_rule ? in.links_rule->loc : SourceLoc{in.deck_path, 0, 0},
-                     "the packing has no load-carrying links " + why + " (" + std::to_string(edges.size()) +
+                     "the packing has no load-carrying links " + why + " (" + std::to_string(n_found) +
                          " links before rattler removal): raise the interaction ratio or check the cell size");
   }
 
@@ -77,19 +78,35 @@ Model build_model(const ModelInput& in, MPI_Comm comm) {
   m.comm = comm;
   m.cell = p.cell;
   m.volume = p.volume();
-  std::vector<Index> node_of(n_in, -1);
+  // Nodes: the kept particles, numbered so that each rank's are contiguous
+  // (part by part, input order within a part).
+  std::vector<Index> kept_particles;
   for (Index a = 0; a < n_in; ++a)
-    if (rattlers.active[a]) {
-      node_of[a] = static_cast<Index>(m.node_x.size());
-      m.node_x.push_back(p.x[a]);
-      m.node_radius.push_back(p.r[a]);
-      m.node_particle.push_back(a);
-    }
-  m.n_particle_nodes = static_cast<Index>(m.node_x.size());
+    if (rattlers.active[a]) kept_particles.push_back(a);
+  const Index n_nodes = static_cast<Index>(kept_particles.size());
+  std::vector<Index> compact(n_in, -1);
+  for (Index c = 0; c < n_nodes; ++c) compact[kept_particles[c]] = c;
+  std::vector<std::pair<Index, Index>> pairs;
+  pairs.reserve(graph.size());
+  for (const auto& g : graph) pairs.emplace_back(compact[g.edge.i], compact[g.edge.j]);
+  const std::vector<int> part = partition_graph(n_nodes, pairs, size, method);
+  std::vector<Index> order(n_nodes);
+  for (Index c = 0; c < n_nodes; ++c) order[c] = c;
+  std::stable_sort(order.begin(), order.end(), [&](Index a, Index b) { return part[a] < part[b]; });
+  std::vector<Index> node_of(n_in, -1);
+  m.node_begin.assign(size + 1, 0);
+  for (Index k = 0; k < n_nodes; ++k) {
+    const Index a = kept_particles[order[k]];
+    node_of[a] = k;
+    m.node_x.push_back(p.x[a]);
+    m.node_radius.push_back(p.r[a]);
+    m.node_particle.push_back(a);
+    ++m.node_begin[part[order[k]] + 1];
+  }
+  for (int r = 0; r < size; ++r) m.node_begin[r + 1] += m.node_begin[r];
+  m.n_particle_nodes = n_nodes;
   m.control_node = m.n_particle_nodes;
   m.pinned_node = 0;
-  m.node_begin.resize(size + 1);
-  for (int r = 0; r <= size; ++r) m.node_begin[r] = m.n_particle_nodes * r / size;
   m.node_begin[size] = m.n_nodes();  // the control node lives on the last rank
 
   for (const auto& [id, mat] : in.materials) m.materials[id] = {id, mat.type, mat.material};
