@@ -24,8 +24,9 @@ std::string read_file_collective(const std::string& path, const SourceLoc& where
       } else {
         const auto size = std::filesystem::file_size(path, ec);
         if (!ec && size > max_bytes) {
-          error = "'" + path + "' is " + std::to_string(size >> 20) + " MiB, over the input limit of " +
-                  std::to_string(max_bytes >> 20) + " MiB (raise it with --max-input-mb N)";
+          // In bytes: MiB rounded down read "0 MiB, over the limit of 0 MiB" for small limits.
+          error = "'" + path + "' is " + std::to_string(size) + " bytes, over the input limit of " +
+                  std::to_string(max_bytes) + " bytes (raise it with --max-input-mb N)";
         } else {
           std::ostringstream ss;
           ss << f.rdbuf();

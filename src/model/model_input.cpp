@@ -1,7 +1,10 @@
 #include "model/model_input.hpp"
 
+#include <algorithm>
 #include <filesystem>
+#include <limits>
 #include <set>
+#include <sstream>
 
 #include "packing/generator.hpp"
 #include "packing/packing_io.hpp"
@@ -15,6 +18,10 @@ namespace {
 
 const std::vector<std::string> kModelRecords = {"Analysis", "Cell",  "Packing", "Links",
                                                 "Material", "Particle", "Link", "Output"};
+
+// Material ids and image shifts are stored as int: larger values must not wrap
+// silently onto another material or image.
+constexpr double kMaxId = std::numeric_limits<int>::max();
 
 ParamSpec cell_spec() { return {}; }
 
@@ -38,7 +45,7 @@ ParamSpec packing_spec() {
 ParamSpec links_spec() {
   ParamSpec s;
   s.real("ratio", "interaction ratio I_R: link when L <= 2*I_R*R").required().min(1.0);
-  s.integer("material", "material id of the links").required().min(0);
+  s.integer("material", "material id of the links").required().min(0).max(kMaxId);
   s.real("area", "facet area A (default pi*R^2, eq. (1))").positive();
   s.word("element", {}, "element of interior links").text("ParticleLink");
   s.word("periodic_element", {}, "element of links crossing the cell boundary").text("PeriodicLink");
@@ -55,8 +62,8 @@ ParamSpec particle_spec() {
 ParamSpec link_spec() {
   ParamSpec s;
   s.integer("particles", "particle ids I J", 2).required().min(0);
-  s.integer("image", "image shift KX KY KZ of particle J", 3).values({0, 0, 0});
-  s.integer("material", "material id").required().min(0);
+  s.integer("image", "image shift KX KY KZ of particle J", 3).values({0, 0, 0}).min(-kMaxId).max(kMaxId);
+  s.integer("material", "material id").required().min(0).max(kMaxId);
   s.real("area", "facet area A (default pi*min(Ri,Rj)^2)").positive();
   return s;
 }
@@ -249,7 +256,20 @@ ModelInput read_model_input(const Deck& deck, const TextFileReader& read_file) {
     if (!in.materials.count(id))
       throw InputError(loc, "reference to undefined Material " + std::to_string(id));
   };
-  if (in.links_rule) check_material(in.links_rule->material, in.links_rule->loc);
+  if (in.links_rule) {
+    check_material(in.links_rule->material, in.links_rule->loc);
+    // The link search needs the cell to exceed the interaction range; say so at
+    // the Links record rather than later without a place.
+    const double rmax = *std::max_element(in.packing.r.begin(), in.packing.r.end());
+    const double range = 2.0 * in.links_rule->ratio * rmax;
+    if (!(range < in.packing.cell.minCoeff())) {
+      std::ostringstream m;
+      m << "interaction range 2*I_R*R = " << range << " (I_R " << in.links_rule->ratio << ", largest R "
+        << rmax << ") is not smaller than the smallest cell side " << in.packing.cell.minCoeff()
+        << ": use a larger cell or a smaller interaction ratio";
+      throw InputError(in.links_rule->loc, m.str());
+    }
+  }
   std::map<long, size_t> index_of;
   for (size_t a = 0; a < in.particle_ids.size(); ++a) index_of[in.particle_ids[a]] = a;
   for (auto& l : in.explicit_links) {

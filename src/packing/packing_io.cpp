@@ -122,6 +122,16 @@ Packing parse_packing(const std::string& text, const std::string& name,
   while (std::getline(in, line)) {
     ++ln;
     if (!line.empty() && line.back() == '\r') line.pop_back();
+    // A binary file given by mistake: say so instead of "expected 4 numbers".
+    for (size_t k = 0; k < line.size(); ++k) {
+      const auto c = static_cast<unsigned char>(line[k]);
+      if ((c < 0x20 && c != '\t') || c == 0x7f) {
+        char byte[8];
+        std::snprintf(byte, sizeof byte, "0x%02x", c);
+        throw InputError(SourceLoc{name, ln, static_cast<int>(k) + 1},
+                         std::string("file does not look like a text packing (control byte ") + byte + ")");
+      }
+    }
     const std::vector<Word> w = split_words(line);
     if (w.empty()) continue;
     if (w[0].text[0] == '#') {
@@ -171,6 +181,8 @@ Packing parse_packing(const std::string& text, const std::string& name,
       throw InputError(SourceLoc{name, header_line, 1}, msg.str());
     }
   }
+  // Checked before the cell, so an empty file is reported as empty.
+  if (p.x.empty()) throw InputError(SourceLoc{name, ln, 0}, "the file holds no particles");
   if (header_cell)
     p.cell = *header_cell;
   else if (cell)
@@ -180,7 +192,6 @@ Packing parse_packing(const std::string& text, const std::string& name,
                      "no cell: the file has no '# cell Cx Cy Cz' header and none was given");
   if (p.cell.minCoeff() <= 0 || !p.cell.allFinite())
     throw InputError(SourceLoc{name, 0, 0}, "the cell sides must be positive and finite");
-  if (p.x.empty()) throw InputError(SourceLoc{name, ln, 0}, "the file holds no particles");
   for (size_t i = 0; i < p.size(); ++i)
     for (int k = 0; k < 3; ++k)
       if (p.x[i][k] < 0 || p.x[i][k] >= p.cell[k]) {

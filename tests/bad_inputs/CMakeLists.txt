@@ -1,0 +1,142 @@
+# The bad-input catalogue: every case is a deck (decks/NAME.in, most packing
+# cases read packings/NAME.txt) that linkfem must refuse with exit status 1,
+# before writing any output, with a message holding the text given here
+# (file:line:col where the input has a place). See docs/robustness.md.
+#
+#   linkfem_bad_input(NAME "expected message" [extra linkfem arguments...])
+# runs `linkfem decks/NAME.in [extra] -o OUT` from this folder.
+function(linkfem_bad_input name expect)
+  linkfem_bad_command(${name} "${expect}" decks/${name}.in ${ARGN})
+endfunction()
+
+# Any command line (no deck, or a deck given with extra arguments).
+function(linkfem_bad_command name expect)
+  add_test(NAME bad_input.${name}
+           COMMAND ${LINKFEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.py ${LINKFEM_EXE}
+                   ${CMAKE_CURRENT_BINARY_DIR}/out/${name} "${expect}" ${ARGN}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(bad_input.${name} PROPERTIES LABELS bad_input TIMEOUT 60)
+endfunction()
+
+# ---- the deck's words: unknown names, with a suggestion
+linkfem_bad_input(unknown_record
+  "decks/unknown_record.in:5:1: unknown record 'Materail' (did you mean 'Material'?)")
+linkfem_bad_input(unknown_key
+  "decks/unknown_key.in:5:24: Material 1 (LinkElastic): unknown key 'knn' (did you mean 'kn'?)")
+linkfem_bad_input(unknown_material_type
+  "decks/unknown_material_type.in:5:12: unknown material type 'LinkElastc' (did you mean 'LinkElastic'?)")
+linkfem_bad_input(unknown_analysis
+  "decks/unknown_analysis.in:2:10: unknown analysis 'homogenisation' (did you mean 'homogenization'?)")
+linkfem_bad_input(unknown_element
+  "decks/unknown_element.in:4:29: Links: unknown element 'ParticleLnk' (did you mean 'ParticleLink'?)")
+
+# ---- missing records and keys
+linkfem_bad_input(missing_required_key
+  "decks/missing_required_key.in:4:1: Links: missing required key 'material' (material id of the links)")
+linkfem_bad_input(missing_analysis
+  "decks/missing_analysis.in: no Analysis record (expected e.g. 'Analysis homogenization')")
+linkfem_bad_input(no_particles "decks/no_particles.in: no particles: expected a 'Packing file \"PATH\"' record")
+linkfem_bad_input(no_links "decks/no_links.in: no links: expected e.g. 'Links ratio 1.05 material 1'")
+linkfem_bad_input(particles_without_cell "decks/particles_without_cell.in:3:1: Particle records need a Cell record")
+
+# ---- wrong type or count of values
+linkfem_bad_input(wrong_type "decks/wrong_type.in:4:7: Links: key 'ratio' expects a number, got word 'large'")
+linkfem_bad_input(wrong_count
+  "decks/wrong_count.in:4:12: Particle 0: key 'coords' expects 3 numbers, got 2 (then word 'radius')")
+linkfem_bad_input(non_integer_id "decks/non_integer_id.in:4:27: Links: key 'material' expects integers, got 1.5")
+linkfem_bad_input(negative_id
+  "decks/negative_id.in:5:10: Material: expected a non-negative integer id (at most 2147483647) after 'Material', got number -1")
+linkfem_bad_input(huge_id
+  "decks/huge_id.in:5:10: Material: expected a non-negative integer id (at most 2147483647) after 'Material', got number 4294967297")
+linkfem_bad_input(huge_material_ref "decks/huge_material_ref.in:4:27: Links: material must be >= 0 and <= 2147483647, got 4294967297")
+linkfem_bad_input(huge_image "decks/huge_image.in:6:28: Link 0: image must be >= -2147483647 and <= 2147483647, got 4294967296")
+linkfem_bad_input(cell_two_sides "decks/cell_two_sides.in:3:1: Cell expects 1 value (cube) or 3 values (Cx Cy Cz), got 2")
+linkfem_bad_input(number_as_keyword
+  "decks/number_as_keyword.in:4:1: expected a record keyword (a word such as 'Material'), got number 1.05")
+
+# ---- duplicates
+linkfem_bad_input(duplicate_key
+  "decks/duplicate_key.in:5:39: Material 1 (LinkElastic): key 'kn' given twice (first at decks/duplicate_key.in:5:24)")
+linkfem_bad_input(duplicate_material_id
+  "decks/duplicate_material_id.in:6:1: duplicate Material id 1 (first defined at decks/duplicate_material_id.in:5:1)")
+linkfem_bad_input(duplicate_particle_id
+  "decks/duplicate_particle_id.in:5:1: duplicate Particle id 0 (first defined at decks/duplicate_particle_id.in:4:1)")
+linkfem_bad_input(duplicate_link_id
+  "decks/duplicate_link_id.in:7:1: duplicate Link id 0 (first defined at decks/duplicate_link_id.in:6:1)")
+linkfem_bad_input(duplicate_analysis
+  "decks/duplicate_analysis.in:6:1: second Analysis record (the first is at decks/duplicate_analysis.in:2:1)")
+linkfem_bad_input(packing_and_particles
+  "decks/packing_and_particles.in:4:1: a deck has either a Packing record or Particle records, not both")
+linkfem_bad_input(file_and_generate
+  "decks/file_and_generate.in:3:1: Packing: expected exactly one of 'file \"PATH\"' or 'generate n N ...'")
+
+# ---- references to things that are not defined
+linkfem_bad_input(undefined_material "decks/undefined_material.in:4:1: reference to undefined Material 2")
+linkfem_bad_input(undefined_particle "decks/undefined_particle.in:6:1: Link 0 refers to undefined Particle 7")
+linkfem_bad_input(self_link "decks/self_link.in:6:1: Link 0 joins a particle to itself")
+
+# ---- values out of range, NaN and inf
+linkfem_bad_input(negative_stiffness "decks/negative_stiffness.in:5:27: Material 1 (LinkElastic): kn must be > 0, got -1.0")
+linkfem_bad_input(zero_stiffness "decks/zero_stiffness.in:5:27: Material 1 (LinkElastic): kn must be > 0, got 0")
+linkfem_bad_input(zero_radius "decks/zero_radius.in:4:32: Particle 0: radius must be > 0, got 0")
+linkfem_bad_input(negative_area "decks/negative_area.in:4:34: Links: area must be > 0, got -3.14")
+linkfem_bad_input(nan_value
+  "decks/nan_value.in:5:27: Material 1 (LinkElastic): key 'kn' expected a finite number, got 'nan'")
+linkfem_bad_input(inf_value "decks/inf_value.in:5:27: expected a finite number, got '1e400'")
+linkfem_bad_input(malformed_number "decks/malformed_number.in:4:13: expected a finite number, got '1.0.5'")
+linkfem_bad_input(ratio_below_one "decks/ratio_below_one.in:4:13: Links: ratio must be >= 1, got 0.9")
+linkfem_bad_input(generate_too_few "decks/generate_too_few.in:3:18: Packing: the generator needs n >= 16")
+
+# ---- geometry: the cell and the particles
+linkfem_bad_input(cell_too_small
+  "decks/cell_too_small.in:6:1: interaction range 2*I_R*R = 2.1 (I_R 1.05, largest R 1) is not smaller than the smallest cell side 2")
+linkfem_bad_input(particle_outside_cell
+  "decks/particle_outside_cell.in:5:12: Particle 1: particle 1 lies outside the cell [0, C)")
+
+# ---- the text itself: strings, characters, binary garbage
+linkfem_bad_input(unterminated_string
+  "decks/unterminated_string.in:3:14: unterminated string (a string ends with '\"' on the same line)")
+linkfem_bad_input(bad_continuation
+  "decks/bad_continuation.in:4:18: a backslash may only end a line")
+linkfem_bad_input(bad_character "decks/bad_character.in:5:16: unexpected character in word 'Link")
+linkfem_bad_input(binary_garbage "decks/binary_garbage.in:2:1: file does not look like a text deck (byte 0x00 at line 2)")
+linkfem_bad_input(invalid_utf8 "decks/invalid_utf8.in:2:16: file does not look like a text deck (byte 0xc3 at line 2)")
+
+# ---- files: missing, a folder, over the size limit
+linkfem_bad_input(packing_missing
+  "decks/packing_missing.in:3:9: cannot open 'packings/does_not_exist.txt': No such file or directory")
+linkfem_bad_input(packing_is_folder "decks/packing_is_folder.in:3:9: 'packings' is a folder, expected a file")
+linkfem_bad_input(size_limit
+  "'decks/size_limit.in' is 199 bytes, over the input limit of 104 bytes (raise it with --max-input-mb N)"
+  --max-input-mb 0.0001)
+linkfem_bad_command(deck_missing "cannot open 'decks/no_such_deck.in': No such file or directory" decks/no_such_deck.in)
+linkfem_bad_command(deck_is_folder "'decks' is a folder, expected a file" decks)
+linkfem_bad_command(bad_size_limit "--max-input-mb expects a positive number, got '-5'" decks/size_limit.in --max-input-mb -5)
+
+# ---- packing files (each deck decks/pk_NAME.in reads packings/NAME.txt)
+linkfem_bad_input(pk_nan "packings/nan.txt:3:1: x is not finite ('nan')")
+linkfem_bad_input(pk_inf "packings/inf.txt:3:7: radius r is not finite ('inf')")
+linkfem_bad_input(pk_negative_radius "packings/negative_radius.txt:3:7: radius must be positive, found -1")
+linkfem_bad_input(pk_three_columns "packings/three_columns.txt:3:1: expected 4 numbers 'x y z r', found 3 words")
+linkfem_bad_input(pk_not_a_number "packings/not_a_number.txt:3:5: expected a number for z, found 'one'")
+linkfem_bad_input(pk_no_cell "packings/no_cell.txt: no cell: the file has no '# cell Cx Cy Cz' header and none was given")
+linkfem_bad_input(pk_bad_cell_header "packings/bad_cell_header.txt:1:1: expected '# cell Cx Cy Cz' (three positive cell sides)")
+linkfem_bad_input(pk_negative_cell "packings/negative_cell.txt:1:10: cell side Cy must be positive")
+linkfem_bad_input(pk_second_cell "packings/second_cell.txt:3:1: second '# cell' header (the first is on line 1)")
+linkfem_bad_input(pk_cell_disagrees "packings/good.txt:1:1: the file's cell (4 4 4) and the given cell (5 5 5) disagree")
+linkfem_bad_input(pk_outside_cell "packings/outside_cell.txt:3:1: particle outside the cell: x = 4.2000000000000002 is not in [0, 4)")
+linkfem_bad_input(pk_coincident "packings/coincident.txt:4:1: particle coincides with the particle on line 2")
+linkfem_bad_input(pk_coincident_periodic "packings/coincident_periodic.txt:3:1: particle coincides with the particle on line 2")
+linkfem_bad_input(pk_empty "packings/empty.txt:2: the file holds no particles")
+linkfem_bad_input(pk_zero_bytes "packings/zero_bytes.txt: the file holds no particles")
+linkfem_bad_input(pk_no_links
+  "decks/pk_no_links.in:4:1: the packing has no load-carrying links at interaction ratio")
+linkfem_bad_input(pk_yade_format "packings/yade_format.txt:1:1: unsupported format line: expected '#format x_y_z_r'")
+linkfem_bad_input(pk_binary "packings/binary.txt:3:1: file does not look like a text packing (control byte 0x00)")
+
+# ---- open: the link search (src/model/link_search.cpp) sizes its cell list by
+# the cell, so a large, nearly empty cell exhausts memory (exit status 2,
+# std::bad_alloc) instead of reporting that there are no links. Enable when the
+# cell list is bounded by the number of particles.
+linkfem_bad_input(huge_cell "decks/huge_cell.in:7:1: the packing has no load-carrying links")
+set_tests_properties(bad_input.huge_cell PROPERTIES DISABLED TRUE)

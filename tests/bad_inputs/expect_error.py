@@ -1,0 +1,55 @@
+#!/usr/bin/python3
+"""Run linkfem on one bad input and check that it is refused properly.
+
+usage: expect_error.py EXE OUTDIR EXPECT [ARG...]
+
+Passes when linkfem
+  - exits with status 1 (an input error; 2 would be an unexpected exception,
+    a negative status a crash, 124 a hang),
+  - prints "linkfem: error: " followed by a message that contains EXPECT
+    (the catalogue writes file:line:col into EXPECT where the input has one),
+  - and has not created OUTDIR (it stopped before any work that writes).
+The command is `EXE ARG... -o OUTDIR`; run it from tests/bad_inputs/ so the
+paths in the messages are the short relative ones written in EXPECT.
+"""
+import os
+import shutil
+import subprocess
+import sys
+
+
+def main():
+    if len(sys.argv) < 4:
+        sys.exit(__doc__)
+    exe, outdir, expect, args = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4:]
+    shutil.rmtree(outdir, ignore_errors=True)
+    # A serial run need not start Open MPI's runtime daemon: half the start-up
+    # time, which is most of the time of a case.
+    env = dict(os.environ)
+    env.setdefault("OMPI_MCA_ess_singleton_isolated", "1")
+    cmd = [exe] + args + ["-o", outdir]
+    try:
+        p = subprocess.run(cmd, capture_output=True, text=True, errors="replace", timeout=60,
+                           env=env)
+    except subprocess.TimeoutExpired:
+        sys.exit("FAIL: linkfem did not stop within 60 s: " + " ".join(cmd))
+    out = p.stdout + p.stderr
+    print("$ " + " ".join(cmd))
+    print(out, end="")
+    print("exit status", p.returncode)
+    failures = []
+    if p.returncode != 1:
+        failures.append("expected exit status 1 (input error), got %d" % p.returncode)
+    if "linkfem: error: " not in p.stderr:
+        failures.append("no 'linkfem: error: ' line on stderr")
+    if expect not in p.stderr:
+        failures.append("stderr lacks the expected message: " + expect)
+    if os.path.exists(outdir):
+        failures.append("the output folder was created: the error came after work had started")
+    for f in failures:
+        print("FAIL: " + f)
+    sys.exit(1 if failures else 0)
+
+
+if __name__ == "__main__":
+    main()
