@@ -128,9 +128,10 @@ PetscKSP make_linear_solver(const Model& m, Mat A, Mat P, std::string* descripti
 #endif
   } else {
     LF_PETSC(PCSetType(pc, PCGAMG));
-    PetscNullSpace nsp = rigid_body_modes(m, P);
-    LF_PETSC(MatSetNearNullSpace(P, nsp));
   }
+  // The near null space serves GAMG whether it is the default or chosen with -pc_type.
+  PetscNullSpace nsp = rigid_body_modes(m, P);
+  LF_PETSC(MatSetNearNullSpace(P, nsp));
   LF_PETSC(KSPSetFromOptions(ksp));
   if (description) {
     KSPType kt;
