@@ -42,6 +42,7 @@ QuasiStaticSolver::QuasiStaticSolver(const Model& model, QuasiStaticSettings set
   LF_PETSC(MatSetOption(Kg_, MAT_SYMMETRIC, PETSC_FALSE));
   x_ = assembler_->create_vector();
   xc_ = assembler_->create_vector();
+  xp_ = assembler_->create_vector();
   u_ = assembler_->create_vector();
   fint_ = assembler_->create_vector();
   xbar_ = assembler_->create_vector();
@@ -186,6 +187,13 @@ void QuasiStaticSolver::residual(Vec x, Vec F) {
   LF_PETSC(VecGetArrayRead(x, &xa));
   LF_PETSC(VecGetArrayRead(xbar_, &xb));
   for (PetscInt r : rows_) f[r - lo] = diag_ * (xa[r - lo] - xb[r - lo]);
+  if (dissipation_ && model_.rank() == control_owner_) {
+    // Energy released in the step, per volume (secant unloading to the origin):
+    // ½(S_n Δε − ε_n ΔS), with S = (Mᵀ f_int)_k / V the frame stress at x.
+    const PetscInt k = e0_ + frame_.driven;
+    const double S = f[k - lo] / model_.volume, eps = xa[k - lo];
+    f[k - lo] = dis_scale_ * (0.5 * (dis_S_ * (eps - dis_eps_) - dis_eps_ * (S - dis_S_)) - dis_tau_);
+  }
   LF_PETSC(VecRestoreArrayRead(xbar_, &xb));
   LF_PETSC(VecRestoreArrayRead(x, &xa));
   LF_PETSC(VecRestoreArray(F, &f));
@@ -198,6 +206,26 @@ void QuasiStaticSolver::jacobian(Vec x, Mat J, Mat P) {
   LF_PETSC(MatPtAP(Kg_, M_, MAT_REUSE_MATRIX, 1.0, &kr));
   LF_PETSC(MatCopy(Kr_, J, SAME_NONZERO_PATTERN));
   LF_PETSC(MatZeroRowsColumns(J, PetscInt(rows_.size()), rows_.data(), diag_, nullptr, nullptr));
+  if (dissipation_) {
+    // Row k: the gradient of the constraint, −½ ε_n (row k of Mᵀ K M)/V + ½ S_n e_k.
+    if (model_.rank() == control_owner_) {
+      const PetscInt k = e0_ + frame_.driven;
+      PetscInt nc;
+      const PetscInt* cols;
+      const PetscScalar* vals;
+      LF_PETSC(MatGetRow(Kr_, k, &nc, &cols, &vals));
+      std::vector<PetscInt> c(cols, cols + nc);
+      std::vector<PetscScalar> g(nc);
+      for (PetscInt i = 0; i < nc; ++i) {
+        const bool pinned = std::find(rows_.begin(), rows_.end(), c[i]) != rows_.end();
+        g[i] = pinned ? 0.0 : dis_scale_ * (-0.5 * dis_eps_ * vals[i] / model_.volume + (c[i] == k ? 0.5 * dis_S_ : 0.0));
+      }
+      LF_PETSC(MatRestoreRow(Kr_, k, &nc, &cols, &vals));
+      LF_PETSC(MatSetValues(J, 1, &k, PetscInt(c.size()), c.data(), g.data(), INSERT_VALUES));
+    }
+    LF_PETSC(MatAssemblyBegin(J, MAT_FINAL_ASSEMBLY));
+    LF_PETSC(MatAssemblyEnd(J, MAT_FINAL_ASSEMBLY));
+  }
   if (P != J) {
     LF_PETSC(MatCopy(J, P, SAME_NONZERO_PATTERN));
     LF_PETSC(MatDiagonalSet(P, shift_, ADD_VALUES));
@@ -275,29 +303,55 @@ QuasiStaticOutcome QuasiStaticSolver::run(const std::vector<LoadSegment>& segmen
   for (size_t si = 0; si < segments.size(); ++si) {
     const LoadSegment& seg = segments[si];
     set_frame(seg.frame);
+    dissipation_ = false;
+    const std::vector<PetscInt> all_rows = rows_;
     const Vec6 eps_start = control_values(xc_);
-    const double a0 = seg.frame.driven >= 0 ? eps_start[seg.frame.driven] : 0.0;
+    const int kd = seg.frame.driven;
+    const double a0 = kd >= 0 ? eps_start[kd] : 0.0;
     const double dl = 1.0 / double(seg.steps);  // nominal increment of λ ∈ [0, 1]
-    const bool loading = seg.frame.driven >= 0 && std::abs(seg.target) > std::abs(a0);
-    double peak = 0;
+    const bool loading = kd >= 0 && std::abs(seg.target) > std::abs(a0);
+    const double dir = seg.target >= a0 ? 1.0 : -1.0;
+    double peak = 0, tau0 = 0, tau_factor = 1;
     double lambda = 0, factor = std::min(1.0, settings_.control.max_factor);
     int easy = 0, cuts = 0;
     bool forced_done = false;
-    while (lambda < 1.0 - 1e-12) {
-      const double lam_next = std::min(1.0, lambda + factor * dl);
-      // Predictor: the committed state with the new prescribed values.
-      Vec6 target = Vec6::Zero();
-      std::vector<int> which;
-      if (seg.frame.driven >= 0) {
-        target[seg.frame.driven] = a0 + lam_next * (seg.target - a0);
-        which = {seg.frame.driven};
+    StepResult before_last = last;
+    while (true) {
+      double lam_next = lambda;
+      if (dissipation_) {
+        if (dir * (control_values(xc_)[kd] - seg.target) >= 0) break;
+        // The constraint on the committed pair (ε'_k, S'_k).
+        dis_S_ = last.S_load;
+        dis_eps_ = last.E_load;
+        dis_tau_ = tau0 * tau_factor;
+        dis_scale_ = diag_ / std::max(peak, 1e-300);
+        // Predictor: the last increment, scaled to the energy asked for now, so
+        // that Newton starts on the branch the path is following (a start at the
+        // committed state can converge to a spurious elastic solution, e.g. the
+        // cracks closing in compression, which the constraint also admits).
+        LF_PETSC(VecCopy(xc_, x_));
+        if (dis_tau_prev_ > 0) {
+          LF_PETSC(VecAXPY(x_, dis_tau_ / dis_tau_prev_, xc_));
+          LF_PETSC(VecAXPY(x_, -dis_tau_ / dis_tau_prev_, xp_));
+        }
+        LF_PETSC(VecCopy(x_, xbar_));
       } else {
-        target = eps_start + lam_next * (seg.target_all - eps_start);
-        which = {0, 1, 2, 3, 4, 5};
+        if (lambda >= 1.0 - 1e-12) break;
+        lam_next = std::min(1.0, lambda + factor * dl);
+        // Predictor: the committed state with the new prescribed values.
+        Vec6 target = Vec6::Zero();
+        std::vector<int> which;
+        if (kd >= 0) {
+          target[kd] = a0 + lam_next * (seg.target - a0);
+          which = {kd};
+        } else {
+          target = eps_start + lam_next * (seg.target_all - eps_start);
+          which = {0, 1, 2, 3, 4, 5};
+        }
+        LF_PETSC(VecCopy(xc_, x_));
+        set_control_values(x_, target, which);
+        LF_PETSC(VecCopy(x_, xbar_));
       }
-      LF_PETSC(VecCopy(xc_, x_));
-      set_control_values(x_, target, which);
-      LF_PETSC(VecCopy(x_, xbar_));
       history_.rollback();
       LF_PETSC(SNESSolve(snes_, nullptr, x_));
       SNESConvergedReason reason;
@@ -306,13 +360,51 @@ QuasiStaticOutcome QuasiStaticSolver::run(const std::vector<LoadSegment>& segmen
       LF_PETSC(SNESGetIterationNumber(snes_, &its));
       LF_PETSC(SNESGetLinearSolveIterations(snes_, &lits));
       const bool forced = settings_.control.force_cut_step == step + 1 && !forced_done;
-      if (reason <= 0 || forced) {
+      bool ok = reason > 0 && !forced;
+      StepResult r;
+      if (ok) {
+        LF_PETSC(MatMult(M_, x_, work_));
+        r = evaluate_state(work_);
+      }
+      if (ok && dissipation_) {
+        // A step that leaves the loading quadrant or releases no energy is a
+        // spurious solution of the constraint: cut.
+        const double e_new = control_values(x_)[kd];
+        const double s_new = r.S_frame[kd];
+        const double w_new = last.w_ext + 0.5 * (last.S + r.S).dot(r.E - last.E) - r.w_stored;
+        if (dir * e_new <= 0 || dir * s_new < 0 || w_new < last.dissipated - 1e-12 * std::abs(last.w_ext))
+          ok = false;
+      }
+      if (ok && dissipation_) {
+        const double e_new = control_values(x_)[kd];
+        if (dir * (e_new - seg.target) > 0) {
+          // Finish the segment under strain control at the target.
+          dissipation_ = false;
+          rows_ = all_rows;
+          history_.rollback();
+          lambda = std::clamp((last.E_load - a0) / (seg.target - a0), 0.0, 1.0);
+          factor = std::max((1.0 - lambda) / dl, settings_.control.min_factor);
+          continue;
+        }
+      }
+      if (!ok) {
         forced_done = forced_done || forced;
         history_.rollback();
         ++cuts;
-        factor *= 0.5;
         easy = 0;
-        if (factor < settings_.control.min_factor * (1 - 1e-12)) {
+        double& f = dissipation_ ? tau_factor : factor;
+        f *= 0.5;
+        if (f < settings_.control.min_factor * (1 - 1e-12)) {
+          if (dissipation_) {
+            // Dissipation control cannot go on (e.g. nothing left to release):
+            // back to the driven strain from here.
+            dissipation_ = false;
+            rows_ = all_rows;
+            lambda = std::clamp((last.E_load - a0) / (seg.target - a0), 0.0, 1.0);
+            factor = std::min(1.0, settings_.control.max_factor);
+            easy = 0;
+            continue;
+          }
           if (message)
             *message = "step " + std::to_string(step + 1) + " of load segment " + std::to_string(si + 1) +
                        " (line " + std::to_string(seg.loc.line) + ") did not converge (" +
@@ -322,20 +414,22 @@ QuasiStaticOutcome QuasiStaticSolver::run(const std::vector<LoadSegment>& segmen
         }
         continue;
       }
-      // Accepted: the state at x, committed.
-      LF_PETSC(MatMult(M_, x_, u_));
-      StepResult r = evaluate_state(u_);
+      // Accepted: the state at x (evaluated above, trial history), committed.
+      LF_PETSC(VecCopy(work_, u_));
       history_.commit();
+      dis_tau_prev_ = dissipation_ ? dis_tau_ : 0.0;
+      LF_PETSC(VecCopy(xc_, xp_));
       LF_PETSC(VecCopy(x_, xc_));
       ++step;
       r.step = step;
       r.segment = int(si + 1);
       r.w_ext = last.w_ext + 0.5 * (last.S + r.S).dot(r.E - last.E);
       r.dissipated = r.w_ext - r.w_stored;
-      if (seg.frame.driven >= 0) {
-        r.E_load = control_values(x_)[seg.frame.driven];
-        r.S_load = r.S_frame[seg.frame.driven];
-        r.increment = (lam_next - lambda) * (seg.target - a0);
+      r.dissipation_control = dissipation_;
+      if (kd >= 0) {
+        r.E_load = control_values(x_)[kd];
+        r.S_load = r.S_frame[kd];
+        r.increment = r.E_load - last.E_load;
       } else {
         Eigen::Index kmaxi = 0;
         (seg.target_all - eps_start).cwiseAbs().maxCoeff(&kmaxi);
@@ -348,14 +442,21 @@ QuasiStaticOutcome QuasiStaticSolver::run(const std::vector<LoadSegment>& segmen
       r.cuts = cuts;
       r.reason = SNESConvergedReasons[reason];
       on_step(r);
+      before_last = last;
       last = r;
       lambda = lam_next;
       cuts = 0;
-      // Growth: double after a run of easy steps, staying on the grid of the
-      // doubled step so that the nominal load levels are always reached exactly.
+      // Growth: double after a run of easy steps; under strain control stay on
+      // the grid of the doubled step so that the nominal load levels are reached exactly.
       easy = its <= settings_.control.easy_iterations ? easy + 1 : 0;
-      if (easy >= settings_.control.grow_after && 2 * factor <= settings_.control.max_factor * (1 + 1e-12) &&
-          is_power_of_two_multiple(lambda, 2 * factor * dl)) {
+      if (dissipation_) {
+        if (easy >= settings_.control.grow_after && 2 * tau_factor <= settings_.control.max_factor * (1 + 1e-12)) {
+          tau_factor *= 2;
+          easy = 0;
+        }
+      } else if (easy >= settings_.control.grow_after &&
+                 2 * factor <= settings_.control.max_factor * (1 + 1e-12) &&
+                 is_power_of_two_multiple(lambda, 2 * factor * dl)) {
         factor *= 2;
         easy = 0;
       }
@@ -368,8 +469,25 @@ QuasiStaticOutcome QuasiStaticSolver::run(const std::vector<LoadSegment>& segmen
                        std::to_string(settings_.stop_ratio) + " x its peak " + std::to_string(peak);
           return QuasiStaticOutcome::Stopped;
         }
+        // Past the peak (the stress fell for a step while damage grew): switch to
+        // dissipation control, its first increment the energy of the last step.
+        if (!dissipation_ && settings_.dissipation_after_peak && r.n_damaged > 0 &&
+            std::abs(r.S_load) < std::abs(before_last.S_load) && std::abs(r.S_load) < peak) {
+          const double g = 0.5 * (before_last.S_load * (r.E_load - before_last.E_load) -
+                                  before_last.E_load * (r.S_load - before_last.S_load));
+          if (g > 0) {
+            dissipation_ = true;
+            tau0 = g;
+            dis_tau_prev_ = g;
+            tau_factor = 1;
+            easy = 0;
+            rows_.erase(std::remove(rows_.begin(), rows_.end(), e0_ + kd), rows_.end());
+          }
+        }
       }
     }
+    rows_ = all_rows;
+    dissipation_ = false;
   }
   return QuasiStaticOutcome::Completed;
 }

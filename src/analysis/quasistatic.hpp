@@ -48,6 +48,9 @@ struct QuasiStaticSettings {
   StepControl control;
   /// Stop a loading segment once |S_load| < stop_ratio · its peak (0: run to the target).
   double stop_ratio = 0;
+  /// After the peak of a loading segment with one driven component, control the
+  /// step by its dissipated energy instead of the driven strain (follows snap-backs).
+  bool dissipation_after_peak = true;
   double stabilization = 1e-8;  ///< see stabilised_copy()
 };
 
@@ -68,6 +71,7 @@ struct StepResult {
   int cuts = 0;          ///< rejected attempts before this step was accepted
   double increment = 0;  ///< applied increment of the driven value (or |ΔE|)
   std::string reason;    ///< SNES converged reason
+  bool dissipation_control = false;  ///< this step was controlled by its dissipation
 };
 
 enum class QuasiStaticOutcome { Completed, Stopped, StepTooSmall };
@@ -107,9 +111,13 @@ class QuasiStaticSolver {
   HistoryStore history_;
   std::unique_ptr<Assembler> assembler_;
   PetscMat Kg_, M_, Kr_, J_, P_;
-  PetscVec x_, xc_, u_, fint_, shift_, xbar_, work_;
+  PetscVec x_, xc_, xp_, u_, fint_, shift_, xbar_, work_;
   PetscSNES snes_;
   std::vector<PetscInt> rows_;  // prescribed rows (this rank)
+  // Dissipation control (when active): the driven row k holds the constraint
+  // ½(S_n Δε − ε_n ΔS) = Δτ on the driven frame pair (ε'_k, S'_k).
+  bool dissipation_ = false;
+  double dis_S_ = 0, dis_eps_ = 0, dis_tau_ = 0, dis_scale_ = 1, dis_tau_prev_ = 0;
   double diag_ = 1.0;
   int control_owner_ = 0;
   PetscInt e0_ = 0;

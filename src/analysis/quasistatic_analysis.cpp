@@ -38,6 +38,10 @@ ParamSpec params() {
   s.integer("force_cut_step", "reject the first attempt of this step once (tests the step cutting); 0: never")
       .min(0)
       .value(0);
+  s.word("control", {"auto", "strain"},
+         "auto: driven strain up to the peak, then dissipation control (follows snap-backs); strain: always the "
+         "driven strain")
+      .text("auto");
   s.integer("vtk_every", "VTK output every this many steps (0: only the last step; -1: none)").min(-1).value(0);
   s.check([](const ParamValues& v) {
     const long m = v.integer("max_step");
@@ -62,8 +66,8 @@ class QuasiStaticRunner : public AnalysisRunner {
     if (ctx.root) {
       std::printf("quasistatic: %ld particles, %ld links, %zu load segment(s), %s\n", long(ctx.model.stats.n_particles),
                   long(ctx.model.stats.n_links), segments_.size(), solver.solver_description().c_str());
-      std::printf("%6s %3s %14s %14s %4s %4s %8s %3s\n", "step", "seg", "E_load", "S_load", "its", "kits",
-                  "damaged", "cut");
+      std::printf("%6s %3s %14s %14s %4s %4s %8s %3s %s\n", "step", "seg", "E_load", "S_load", "its", "kits",
+                  "damaged", "cut", "ctl");
       std::fflush(stdout);
     }
     StepResult peak, last;
@@ -71,8 +75,8 @@ class QuasiStaticRunner : public AnalysisRunner {
     auto on_step = [&](const StepResult& r) {
       if (ctx.root) {
         csv->write(r);
-        std::printf("%6ld %3d %14.6e %14.6e %4d %4d %8ld %3d\n", r.step, r.segment, r.E_load, r.S_load, r.snes_its,
-                    r.ksp_its, r.n_damaged, r.cuts);
+        std::printf("%6ld %3d %14.6e %14.6e %4d %4d %8ld %3d %s\n", r.step, r.segment, r.E_load, r.S_load,
+                    r.snes_its, r.ksp_its, r.n_damaged, r.cuts, r.dissipation_control ? "D" : "E");
         std::fflush(stdout);
       }
       if (std::abs(r.S_load) > std::abs(peak.S_load)) peak = r;
@@ -116,6 +120,7 @@ std::unique_ptr<AnalysisRunner> prepare(const ModelInput& in) {
   s.control.grow_after = int(p.integer("grow_after"));
   s.control.force_cut_step = p.integer("force_cut_step");
   s.stop_ratio = p.real("stop_ratio");
+  s.dissipation_after_peak = p.string("control") == "auto";
   auto segs = parse_load_records(in.analysis_records, p.record_loc());
   return std::make_unique<QuasiStaticRunner>(s, std::move(segs), p.integer("vtk_every"));
 }
