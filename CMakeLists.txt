@@ -69,3 +69,31 @@ if(LINKFEM_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# The installed package: `cmake --install BUILD --prefix P` puts the library,
+# the linkfem command, the headers (include paths as in the source tree:
+# "materials/link_material.hpp", "registry/plugin_api.hpp") and
+# LinkFEMConfig.cmake under P, so that an outside project, e.g. a material
+# plug-in, does find_package(LinkFEM) and links LinkFEM::linkfem
+# (docs/writing-a-material.md).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set(LINKFEM_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/LinkFEM)
+set(LINKFEM_HDF5_PC hdf5-openmpi)
+set_target_properties(linkfem_cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+install(TARGETS linkfem EXPORT LinkFEMTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS linkfem_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY src/ DESTINATION include/linkfem FILES_MATCHING PATTERN "*.hpp")
+install(DIRECTORY elements materials DESTINATION include/linkfem FILES_MATCHING PATTERN "*.hpp")
+install(EXPORT LinkFEMTargets NAMESPACE LinkFEM:: DESTINATION ${LINKFEM_CMAKE_DIR})
+configure_package_config_file(cmake/LinkFEMConfig.cmake.in ${PROJECT_BINARY_DIR}/LinkFEMConfig.cmake
+                              INSTALL_DESTINATION ${LINKFEM_CMAKE_DIR})
+# A plug-in must be built against exactly this version (it is also checked at load time).
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/LinkFEMConfigVersion.cmake COMPATIBILITY ExactVersion)
+install(FILES ${PROJECT_BINARY_DIR}/LinkFEMConfig.cmake ${PROJECT_BINARY_DIR}/LinkFEMConfigVersion.cmake
+        DESTINATION ${LINKFEM_CMAKE_DIR})
+
+# Benchmarks' helpers (not part of the library).
+find_package(Threads REQUIRED)
+add_executable(linkfem_stream bench/stream.cpp)
+target_link_libraries(linkfem_stream PRIVATE Threads::Threads)

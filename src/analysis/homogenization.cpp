@@ -40,6 +40,12 @@ HomogenizationResult homogenize(const Model& model) {
   PetscVec u = asm_.create_vector();
   LF_PETSC(VecZeroEntries(u));
   asm_.assemble(u, nullptr, K, TangentKind::Elastic);
+  {
+    MatInfo info;
+    LF_PETSC(MatGetInfo(K, MAT_GLOBAL_SUM, &info));
+    res.matrix_nonzeros = info.nz_used;
+    res.matrix_mallocs = info.mallocs;
+  }
   lap("assembly");
 
   // Affine bound (21) and the analytic estimate's Σ A L, from this rank's links.

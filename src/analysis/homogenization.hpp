@@ -19,6 +19,8 @@ struct HomogenizationResult {
   double sum_area_length = 0;         ///< Σ A_c L_c
   long zero_energy_modes = -1;        ///< nullity of the constrained K (-1: not counted)
   int iterations[6] = {0, 0, 0, 0, 0, 0};
+  double matrix_nonzeros = 0;         ///< stored entries of K (global)
+  double matrix_mallocs = 0;          ///< mallocs during assembly: 0 = exact preallocation
   std::string solver;
   std::map<std::string, double> timings;
 };

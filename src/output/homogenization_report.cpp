@@ -41,6 +41,8 @@ void write_homogenization_json(const std::string& path, const Model& m, const Ho
   j.value("sum_link_length_over_volume", s.sum_link_length / m.volume);
   j.value("sum_area_length_over_volume", r.sum_area_length / m.volume);
   j.value("solver", r.solver);
+  j.value("matrix_nonzeros", r.matrix_nonzeros);
+  j.value("matrix_mallocs", r.matrix_mallocs);
   j.begin_array("iterations");
   for (int k = 0; k < 6; ++k) j.value("", long(r.iterations[k]));
   j.end_array();
