@@ -167,7 +167,17 @@ const LoadedPlugin& load_plugin(const std::string& path, const SourceLoc& where)
 
 const LoadedPlugin& find_and_load_plugin(const std::string& name, const std::string& base_dir,
                                          const SourceLoc& where) {
-  return load_plugin(find_plugin(name, base_dir, plugin_search_path(), where), where);
+  std::string path;
+  try {
+    path = find_plugin(name, base_dir, plugin_search_path(), where);
+  } catch (const InputError&) {
+    // A bare file name already loaded from elsewhere (e.g. by --plugin) is that plug-in.
+    if (fs::path(name).filename() == fs::path(name))
+      for (const auto& l : loaded())
+        if (fs::path(l.path).filename() == name) return l;
+    throw;
+  }
+  return load_plugin(path, where);
 }
 
 void load_plugin_records(const std::vector<Record>& records, const std::string& deck_dir) {

@@ -41,6 +41,8 @@ std::string find_plugin(const std::string& name, const std::string& base_dir,
 const LoadedPlugin& load_plugin(const std::string& path, const SourceLoc& where);
 
 /// find_plugin() then load_plugin() with LINKFEM_PLUGIN_PATH as the search path.
+/// A bare file name that is found nowhere but names a plug-in already loaded
+/// (e.g. with --plugin DIR/libx.so) is that plug-in.
 const LoadedPlugin& find_and_load_plugin(const std::string& name, const std::string& base_dir,
                                          const SourceLoc& where);
 

@@ -1,0 +1,33 @@
+# Plug-in loading: the example plug-in built in this tree (for the unit tests
+# in tests/unit/test_plugin_loader.cpp, which compare it with the compiled-in
+# law) and bad plug-ins, each with the error it must give.
+set(plugin_dir ${CMAKE_CURRENT_BINARY_DIR}/plugins)
+function(linkfem_test_plugin target output source)
+  add_library(${target} MODULE ${source})
+  target_link_libraries(${target} PRIVATE linkfem)
+  set_target_properties(${target} PROPERTIES OUTPUT_NAME ${output} LIBRARY_OUTPUT_DIRECTORY ${plugin_dir})
+endfunction()
+set(mc_source ${PROJECT_SOURCE_DIR}/examples/plugins/mohr_coulomb/mohr_coulomb.cpp)
+linkfem_test_plugin(test_plugin_mohr_coulomb mohr_coulomb ${mc_source})
+# The same file under another name: registers MohrCoulombDamage a second time.
+linkfem_test_plugin(test_plugin_mohr_coulomb_copy mohr_coulomb_copy ${mc_source})
+set(bad_plugins bad_version no_register no_entry clash_builtin throws empty static_registrar)
+set(plugin_targets test_plugin_mohr_coulomb test_plugin_mohr_coulomb_copy)
+foreach(bad ${bad_plugins})
+  linkfem_test_plugin(test_plugin_${bad} ${bad} ${CMAKE_CURRENT_SOURCE_DIR}/plugins/${bad}.cpp)
+  list(APPEND plugin_targets test_plugin_${bad})
+endforeach()
+
+if(TARGET test_plugin_loader)
+  add_dependencies(test_plugin_loader ${plugin_targets})
+  target_compile_definitions(test_plugin_loader PRIVATE LINKFEM_TEST_PLUGIN_DIR="${plugin_dir}")
+endif()
+
+# `linkfem --list --plugin LIB` names the origin of every material.
+add_test(NAME plugin_list COMMAND ${LINKFEM_EXE} --list --plugin ${plugin_dir}/libmohr_coulomb.so)
+set_tests_properties(plugin_list PROPERTIES LABELS regression TIMEOUT 30
+  PASS_REGULAR_EXPRESSION "LinkElastic  \\[built-in\\].*MohrCoulombDamage  \\[[^]]*/libmohr_coulomb\\.so\\]")
+# A deck whose plug-in clashes with a built-in material stops with the plug-in's name and the record's place.
+add_test(NAME plugin_clash_deck COMMAND ${LINKFEM_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/clash.in)
+set_tests_properties(plugin_clash_deck PROPERTIES LABELS regression TIMEOUT 30 ENVIRONMENT LINKFEM_PLUGIN_PATH=${plugin_dir}
+  PASS_REGULAR_EXPRESSION "clash\\.in:[0-9]+:[0-9]+: plug-in '[^']*/libclash_builtin\\.so' registers material 'LinkElastic', which is already registered \\(built-in\\)")

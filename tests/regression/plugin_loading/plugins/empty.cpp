@@ -1,0 +1,4 @@
+// A plug-in that registers nothing.
+#include "registry/plugin_api.hpp"
+
+LINKFEM_PLUGIN() {}
