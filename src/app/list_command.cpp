@@ -1,14 +1,29 @@
-// `linkfem --list`: what is registered, with each class's parameters.
+// `linkfem --list [--plugin LIB]...`: what is registered, with each class's
+// parameters and where it comes from ("built-in" or the plug-in's path).
 #include <cstdio>
+#include <string>
 
 #include "app/commands.hpp"
 #include "registry/analysis_registry.hpp"
 #include "registry/element_registry.hpp"
 #include "registry/material_registry.hpp"
+#include "registry/plugin_loader.hpp"
 
 namespace linkfem {
 
-int list_command(int, char**) {
+int list_command(int argc, char** argv) {
+  // argv[0] is "--list"; the plug-ins named here are listed with the built-ins.
+  try {
+    for (int a = 1; a < argc; ++a) {
+      const std::string s = argv[a];
+      if (s != "--plugin" || a + 1 >= argc)
+        throw InputError("linkfem --list accepts only '--plugin LIB' options, got '" + s + "'");
+      find_and_load_plugin(argv[++a], "", SourceLoc{});
+    }
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "linkfem: error: %s\n", e.what());
+    return 1;
+  }
   std::printf("Materials:\n");
   for (const auto& name : MaterialRegistry::instance().names()) {
     const auto* f = MaterialRegistry::instance().find(name);

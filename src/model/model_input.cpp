@@ -11,13 +11,14 @@
 #include "registry/analysis_registry.hpp"
 #include "registry/element_registry.hpp"
 #include "registry/material_registry.hpp"
+#include "registry/plugin_loader.hpp"
 
 namespace linkfem {
 
 namespace {
 
 const std::vector<std::string> kModelRecords = {"Analysis", "Cell",  "Packing", "Links",
-                                                "Material", "Particle", "Link", "Output"};
+                                                "Material", "Particle", "Link", "Output", "Plugin"};
 
 // Material ids and image shifts are stored as int: larger values must not wrap
 // silently onto another material or image.
@@ -88,6 +89,9 @@ ModelInput read_model_input(const Deck& deck, const TextFileReader& read_file) {
   in.deck_dir = std::filesystem::path(deck.path).parent_path().string();
   in.deck_text = deck.text;
 
+  // Plug-ins first, wherever their records are: they add material types.
+  load_plugin_records(deck.records, in.deck_dir);
+
   // The analysis decides which further record keywords are valid: find it first.
   const Record* analysis_rec = nullptr;
   for (const auto& r : deck.records)
@@ -121,7 +125,7 @@ ModelInput read_model_input(const Deck& deck, const TextFileReader& read_file) {
   bool output_seen = false;
   for (const auto& r : deck.records) {
     const std::string& kw = r.keyword.text;
-    if (kw == "Analysis") continue;
+    if (kw == "Analysis" || kw == "Plugin") continue;
     if (std::find(analysis->records.begin(), analysis->records.end(), kw) != analysis->records.end()) {
       in.analysis_records.push_back(r);
       continue;
@@ -230,6 +234,7 @@ ModelInput read_model_input(const Deck& deck, const TextFileReader& read_file) {
   } else if (!particles.empty()) {
     if (!cell) throw InputError(particles.front().second.record_loc(), "Particle records need a Cell record");
     in.packing.cell = *cell;
+    std::vector<int> lines;
     for (const auto& [id, v] : particles) {
       const auto c = v.reals("coords");
       Vec3 x(c[0], c[1], c[2]);
@@ -239,7 +244,11 @@ ModelInput read_model_input(const Deck& deck, const TextFileReader& read_file) {
       in.packing.x.push_back(x);
       in.packing.r.push_back(v.real("radius"));
       in.particle_ids.push_back(id);
+      lines.push_back(v.record_loc().line);
     }
+    // As for packing files: coincident particles otherwise fail later, in an
+    // element, without a place (or look like rattlers).
+    check_coincident(in.packing, lines, deck.path);
     in.packing_source = "Particle records";
   } else {
     throw InputError(SourceLoc{deck.path, 0, 0},

@@ -1,0 +1,8 @@
+# The example plug-in built out of tree against an installed LinkFEM and run
+# from decks (run_example.py says what is checked). Needs the whole project
+# built first (it installs it into a temporary prefix).
+add_test(NAME plugin_example
+         COMMAND ${LINKFEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/run_example.py ${PROJECT_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work ${CMAKE_COMMAND})
+# About 20 s of CPU (two small builds, seven short runs); the limit allows for a busy machine.
+set_tests_properties(plugin_example PROPERTIES LABELS regression TIMEOUT 300)

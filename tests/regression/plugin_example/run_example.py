@@ -1,0 +1,164 @@
+#!/usr/bin/python3
+"""The example plug-in the way a user gets it: install LinkFEM into a fresh
+prefix, build examples/plugins/mohr_coulomb as a separate CMake project
+against that prefix, and run decks that load it with `Plugin`.
+
+Checks (each can fail):
+ 1. the installed `linkfem --list --plugin` lists MohrCoulombDamage with its path;
+ 2. the plug-in links to liblinkfem.so (a DT_NEEDED entry) rather than copying it;
+ 3. cell level, `Analysis quasistatic`: a periodic cell compressed isotropically
+    (all strains driven), then sheared (E_xy driven):
+    a. with mu = 0 the plug-in gives the same steps.csv as the compiled-in
+       LinkDamagePlastic with tanphi = 0 (the same law, MODEL.md §5);
+    b. friction (mu 0.4) adds shear strength, and adds more under more confinement;
+ 4. the walk-through of docs/writing-a-material.md builds and runs as written.
+usage: run_example.py BUILD_DIR SOURCE_DIR WORK_DIR CMAKE
+"""
+import csv
+import os
+import shutil
+import subprocess
+import sys
+
+build_dir, source_dir, work, cmake = sys.argv[1:5]
+shutil.rmtree(work, ignore_errors=True)
+os.makedirs(work)
+prefix = os.path.join(work, "prefix")
+plugin_build = os.path.join(work, "build")
+failures = []
+
+
+def run(cmd, **kw):
+    r = subprocess.run(cmd, capture_output=True, text=True, **kw)
+    if r.returncode != 0:
+        print("FAILED:", " ".join(cmd), "\n", r.stdout[-4000:], r.stderr[-4000:])
+        sys.exit(1)
+    return r.stdout
+
+
+run([cmake, "--install", build_dir, "--prefix", prefix])
+run([cmake, "-S", os.path.join(source_dir, "examples/plugins/mohr_coulomb"), "-B", plugin_build,
+     "-DCMAKE_PREFIX_PATH=" + prefix, "-DCMAKE_BUILD_TYPE=Release"])
+run([cmake, "--build", plugin_build])
+lib = os.path.join(plugin_build, "libmohr_coulomb.so")
+exe = os.path.join(prefix, "bin", "linkfem")
+
+listing = run([exe, "--list", "--plugin", lib])
+if "MohrCoulombDamage  [" + os.path.realpath(lib) + "]" not in listing:
+    failures.append("--list does not show MohrCoulombDamage with its origin:\n" + listing)
+with open(lib, "rb") as f:
+    data = f.read()
+if b"liblinkfem.so" not in data or len(data) > 2_000_000:
+    failures.append("the plug-in does not look like it links liblinkfem.so (size %d)" % len(data))
+
+packing = os.path.join(source_dir, "tests/data/yade_N100_s1.txt")
+
+# 4. The walk-through in docs/writing-a-material.md, as written: its first
+#    cmake, cpp and deck code blocks become a project that must build, list
+#    and run (so the document cannot drift from the code).
+doc = open(os.path.join(source_dir, "docs/writing-a-material.md")).read()
+blocks = {}
+for part in doc.split("```")[1::2]:
+    lang, _, body = part.partition("\n")
+    blocks.setdefault(lang.strip() or "deck", body)
+brittle = os.path.join(work, "brittle")
+os.makedirs(brittle)
+with open(os.path.join(brittle, "CMakeLists.txt"), "w") as f:
+    f.write(blocks["cmake"])
+with open(os.path.join(brittle, "brittle.cpp"), "w") as f:
+    f.write(blocks["cpp"])
+with open(os.path.join(brittle, "brittle.in"), "w") as f:
+    f.write(blocks["deck"].replace("/path/to/linkfem/tests/data/yade_N100_s1.txt", packing))
+run([cmake, "-S", brittle, "-B", os.path.join(brittle, "build"), "-DCMAKE_PREFIX_PATH=" + prefix,
+     "-DCMAKE_BUILD_TYPE=Release"])
+run([cmake, "--build", os.path.join(brittle, "build")])
+if "BrittleLink  [" not in run([exe, "--list", "--plugin", os.path.join(brittle, "build/libbrittle.so")]):
+    failures.append("the walk-through's BrittleLink is not listed")
+run([exe, "brittle.in"], cwd=brittle)
+with open(os.path.join(brittle, "out/brittle/steps.csv")) as f:
+    rows = list(csv.DictReader(f))
+# Links break from eps_t = 1e-4 on: by the end the cell carries clearly less
+# than the straight line through its first (elastic) step.
+s = [float(r["S_xx"]) for r in rows]
+e = [float(r["E_xx"]) for r in rows]
+if not (s[0] > 0 and s[-1] < 0.8 * s[0] / e[0] * e[-1]):
+    failures.append("the walk-through deck shows no breaking links (first %.3e, end %.3e)" % (s[0], s[-1]))
+
+
+def number(text):
+    try:
+        return float(text)
+    except ValueError:  # a word column (e.g. the control mode)
+        return text
+
+
+def cell(name, material, confinement, plugin=True):
+    """Run the confined shear deck; return the rows of steps.csv as dicts of floats."""
+    e = -confinement
+    deck = os.path.join(work, name + ".in")
+    with open(deck, "w") as f:
+        f.write("# isotropic compression to %g, then shear E_xy at fixed normal strains\n" % e)
+        if plugin:  # by file name, found through LINKFEM_PLUGIN_PATH
+            f.write('Plugin "libmohr_coulomb.so"\n')
+        f.write("Analysis quasistatic vtk_every -1\n")
+        f.write('Packing file "%s"\n' % packing)
+        f.write("Links ratio 1.05 material 1\n")
+        f.write("Material 1 %s\n" % material)
+        f.write("Load strain strain %g %g %g 0 0 0 steps 2\n" % (e, e, e))
+        f.write("Load strain strain %g %g %g 0 0 1.5e-3 steps 15\n" % (e, e, e))
+    env = dict(os.environ, LINKFEM_PLUGIN_PATH=plugin_build)
+    out = os.path.join(work, "out_" + name)
+    run([exe, deck, "-o", out], env=env)
+    with open(os.path.join(out, "steps.csv")) as f:
+        return [{k: number(v) for k, v in row.items()} for row in csv.DictReader(f)]
+
+
+common = "kn 1.0 ks 0.25 eps0 1e-4 epsf 5e-4 c0 2e-4"
+# 3a. The same law compiled in and loaded as a plug-in.
+P1, P2 = 1e-4, 3e-4  # isotropic confining strains
+a = cell("mc_mu0_p%g" % P1, "MohrCoulombDamage %s mu 0" % common, P1)
+b = cell("ldp_tanphi0", "LinkDamagePlastic %s tanphi 0" % common, P1, plugin=False)
+if len(a) != len(b):
+    failures.append("plug-in and compiled-in runs took %d and %d steps" % (len(a), len(b)))
+else:
+    scale = max(abs(r["S_xy"]) for r in b)
+    stresses = ("S_xx", "S_yy", "S_zz", "S_yz", "S_zx", "S_xy")
+    diff = max(abs(ra[k] - rb[k]) for ra, rb in zip(a, b) for k in stresses)
+    # Same arithmetic in the same order: equal to the printed digits (12).
+    if not diff <= 1e-10 * scale:
+        failures.append("plug-in (mu 0) and LinkDamagePlastic (tanphi 0) differ by %.3e (scale %.3e)" % (diff, scale))
+    print("3a: max |S plug-in - S compiled-in| = %.3e (scale %.3e)" % (diff, scale))
+
+
+def peak(rows):
+    """Peak shear stress and the mean pressure at that step."""
+    r = max(rows, key=lambda r: abs(r["S_xy"]))
+    return abs(r["S_xy"]), -(r["S_xx"] + r["S_yy"] + r["S_zz"]) / 3
+
+
+# 3b. Shear stress at the end of the shear segment against confinement, with
+#     and without friction. Without friction confinement already matters (less
+#     tension, less damage), so the friction effect is the difference of the
+#     two: it must be positive and grow with the pressure, as mu * pressure does
+#     in each link's cap. (How much of the link-level mu p reaches the cell
+#     depends on how many links are at their cap; not checked here.)
+def final(rows):
+    r = rows[-1]
+    return abs(r["S_xy"]), -(r["S_xx"] + r["S_yy"] + r["S_zz"]) / 3
+
+
+tau = {(0.0, P1): final(a)}
+for mu, p in ((0.0, P2), (0.4, P1), (0.4, P2)):
+    tau[(mu, p)] = final(cell("mc_mu%g_p%g" % (mu, p), "MohrCoulombDamage %s mu %g" % (common, mu), p))
+gain = {p: tau[(0.4, p)][0] - tau[(0.0, p)][0] for p in (P1, P2)}
+print("3b: (S_xy, mean pressure):", {k: "(%.5e, %.5e)" % v for k, v in tau.items()})
+print("3b: friction gain of S_xy at confinement %g: %.4e, at %g: %.4e" % (P1, gain[P1], P2, gain[P2]))
+if not 0 < gain[P1] < gain[P2]:
+    failures.append("the friction gain of shear strength does not grow with confinement: %s" % gain)
+if not tau[(0.4, P2)][1] > tau[(0.4, P1)][1] > 0:
+    failures.append("the mean pressure does not follow the confining strain")
+
+for f in failures:
+    print("FAIL:", f)
+print("ok" if not failures else "%d failure(s)" % len(failures))
+sys.exit(1 if failures else 0)
