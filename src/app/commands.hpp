@@ -8,6 +8,14 @@ int run_deck_command(int argc, char** argv);
 /// `linkfem pack --n N --seed S [--radius R] --out FILE`: make a jammed periodic packing.
 int pack_command(int argc, char** argv);
 
+/// `linkfem sweep --n LIST --seeds LIST --ratio LIST --ksr LIST --out FILE.csv`: the
+/// micro-macro study, one CSV row per homogenization, resumable (src/analysis/sweep.hpp).
+int sweep_command(int argc, char** argv);
+
+/// `linkfem calibrate --E E --nu NU --ratio I_R [--n N --seeds K] [--json]`: link
+/// stiffnesses k_N, k_S that reproduce E, nu (src/analysis/calibrate.hpp).
+int calibrate_command(int argc, char** argv);
+
 /// `linkfem --list`: print the registered materials and elements.
 int list_command(int argc, char** argv);
 

@@ -1,0 +1,40 @@
+#pragma once
+/// Micro–macro parametric study (MODEL.md §3–4): over N, seeds, I_R and k_S/k_N,
+/// obtain the packings, homogenize, append one CSV row per run. One Model per
+/// (packing, I_R) serves every k_S/k_N (only the link material is swapped).
+/// Resumable: rows already in the CSV (same key) are not recomputed.
+#include <mpi.h>
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace linkfem {
+
+struct SweepOptions {
+  std::vector<std::int64_t> n;            ///< particle counts (generated packings)
+  std::vector<std::uint64_t> seeds;       ///< generator seeds
+  std::vector<std::string> packing_files; ///< instead of n × seeds: these files (seed = 1-based index)
+  std::vector<double> ratios;             ///< interaction ratios I_R ≥ 1
+  std::vector<double> ksr;                ///< k_S / k_N values
+  double kn = 1.0;                        ///< k_N (the CSV's stresses are in its unit)
+  double radius = 1.0;                    ///< particle radius of generated packings
+  std::string csv;                        ///< output CSV (appended to when resuming)
+  std::string cache_dir;                  ///< generated packings are kept here
+  int threads = 0;                        ///< generator threads
+  std::function<void(const std::string&)> progress;  ///< progress / skip lines (root only); may be null
+};
+
+struct SweepSummary {
+  long total = 0;      ///< combinations requested
+  long done = 0;       ///< computed in this call
+  long resumed = 0;    ///< found in the CSV already
+  long skipped = 0;    ///< impossible combinations (cell too small for I_R, no links)
+  double wall_s = 0;
+};
+
+/// Collective. Throws InputError for bad options or a CSV with other columns.
+SweepSummary run_sweep(const SweepOptions& opt, MPI_Comm comm);
+
+}  // namespace linkfem
