@@ -9,14 +9,18 @@ static void usage() {
   std::printf(
       "LinkFEM %s: particle models of solids on PETSc\n\n"
       "usage:\n"
-      "  linkfem DECK [-o OUTDIR] [PETSc options]   run the analysis described by a deck\n"
+      "  linkfem DECK [-o OUTDIR] [--plugin LIB]... [PETSc options]\n"
+      "                                              run the analysis described by a deck;\n"
+      "                                              --plugin loads a material plug-in\n"
+      "                                              (also: the deck's Plugin records; search\n"
+      "                                              path: LINKFEM_PLUGIN_PATH, ':'-separated)\n"
       "  linkfem pack --n N --seed S [--radius R] --out FILE\n"
       "                                              make a jammed periodic packing\n"
       "  linkfem sweep --n LIST --seeds LIST --ratio LIST --ksr LIST --out FILE.csv\n"
       "                                              micro-macro study, one CSV row per run\n"
       "  linkfem calibrate --E E --nu NU --ratio I_R [--n N --seeds K] [--json]\n"
       "                                              k_N, k_S that give the target E, nu\n"
-      "  linkfem --list                              list registered materials and elements\n"
+      "  linkfem --list [--plugin LIB]...            list registered materials and elements\n"
       "  linkfem --help | --version\n",
       LINKFEM_VERSION);
 }
