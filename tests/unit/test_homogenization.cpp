@@ -138,15 +138,28 @@ TEST(SimpleCubicGears, GearVectorsHaveZeroEnergy) {
     }
 }
 
-/// Without stabilisation the preconditioner is the singular Kc itself.
-TEST(SimpleCubicGears, PlainFactorisationOfTheEvenCell) {
+/// Without stabilisation (-linkfem_stabilization 0) the preconditioner is the
+/// singular Kc itself. PETSc's own Cholesky meets the zero pivots of the gear
+/// modes and fails; with the default stabilisation the same factorisation gives
+/// the exact D_e. MUMPS, the default, quietly survives the singular matrix (the
+/// gear components of the load are zero, so its null-pivot garbage does not
+/// reach the reactions): there we assert only that it never gives a wrong D_e.
+TEST(SimpleCubicGears, PlainFactorisationBreaksDownStabilisedIsExact) {
   const Packing p = simple_cubic(4, 1.0);
   const Mat6 D0 = simple_cubic_closed_form(kN, kS);
+  {
+    test::ScopedOption native("-pc_factor_mat_solver_type", "petsc");
+    {
+      test::ScopedOption plain("-linkfem_stabilization", "0");
+      EXPECT_THROW(run(p, 1.001, kN, kS), std::runtime_error) << "the singular factorisation should fail";
+    }
+    EXPECT_LT(rel(run(p, 1.001, kN, kS).D, D0), 1e-8);
+  }
   bool failed = false;
   std::string why;
   Mat6 D_plain = Mat6::Zero();
   {
-    test::ScopedOption opt("-linkfem_stabilization", "0");
+    test::ScopedOption plain("-linkfem_stabilization", "0");
     try {
       D_plain = run(p, 1.001, kN, kS).D;
     } catch (const std::exception& e) {
@@ -154,11 +167,9 @@ TEST(SimpleCubicGears, PlainFactorisationOfTheEvenCell) {
       why = e.what();
     }
   }
-  std::printf("[ plain factorisation ] %s; rel. error %.3e\n", failed ? why.c_str() : "no error",
+  std::printf("[ MUMPS, no stabilisation ] %s; rel. error %.3e\n", failed ? why.c_str() : "no error",
               failed ? -1.0 : rel(D_plain, D0));
-  EXPECT_TRUE(failed || !(rel(D_plain, D0) < 1e-8))
-      << "the unstabilised factorisation of the singular matrix gave the exact answer";
-  // The default (stabilised) path stays exact on the same cell.
+  EXPECT_TRUE(failed || rel(D_plain, D0) < 1e-8) << "a silently wrong D_e:\n" << D_plain;
   EXPECT_LT(rel(run(p, 1.001, kN, kS).D, D0), 1e-8);
 }
 
@@ -261,6 +272,7 @@ TEST_P(RandomPacking, PropertiesOfDe) {
   // modes by the nullity of the dense constrained stiffness.
   EXPECT_EQ(m.stats.n_rattlers, count_rattlers(Index(p.size()), find_links_whole_packing(p, ratio)));
   EXPECT_EQ(m.stats.n_particles + m.stats.n_rattlers, Index(p.size()));
+  if (p.size() > 100) return;  // the dense O(n³) reference only on the small packing
   const DenseReference ref = dense_reference(m);
   std::printf("[ N%d I_R %.2f ] dense nullity %ld (largest zero %.1e, smallest nonzero %.1e of max)\n", n, ratio,
               ref.nullity, ref.gap_low, ref.gap_high);
