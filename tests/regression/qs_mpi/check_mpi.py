@@ -1,0 +1,35 @@
+"""mpirun -np 2 reproduces the serial stress-strain curve of uniaxial tension
+(N = 100 cell, through the peak into the dissipation-controlled softening):
+same steps, E_load and S_load equal to 1e-6 of the peak (solver tolerances;
+the partitioned sums differ only in rounding).
+usage: check_mpi.py LINKFEM DATA_DIR OUT_DIR MPIEXEC..."""
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "qs_common"))
+from qs_tools import check, read_steps, run, write_deck  # noqa: E402
+
+exe, data, out = sys.argv[1:4]
+mpiexec = sys.argv[4:]
+deck = os.path.join(out, "mpi.in")
+write_deck(deck, f"""Analysis quasistatic stop_ratio 0.7 vtk_every -1
+Packing file "{os.path.join(data, 'yade_N100_s1.txt')}"
+Links ratio 1.05 material 1
+Material 1 LinkDamagePlastic kn 1 ks 0.25 eps0 1e-4 epsf 5e-4 c0 2e-4
+Load uniaxial direction 1 0 0 strain 1e-3 steps 50
+Output dir "{out}/np1"
+""")
+run([exe, deck, "-o", os.path.join(out, "np1")])
+run(mpiexec + ["-n", "2", exe, deck, "-o", os.path.join(out, "np2")])
+a = read_steps(os.path.join(out, "np1", "steps.csv"))
+b = read_steps(os.path.join(out, "np2", "steps.csv"))
+n = min(len(a["step"]), len(b["step"]))
+ok = check("same number of steps", len(a["step"]) == len(b["step"]), f"{len(a['step'])} vs {len(b['step'])}")
+peak = np.abs(a["S_load"]).max()
+de = np.abs(a["E_load"][:n] - b["E_load"][:n]).max() / np.abs(a["E_load"]).max()
+ds = np.abs(a["S_load"][:n] - b["S_load"][:n]).max() / peak
+ok &= check("same curve", de <= 1e-6 and ds <= 1e-6, f"max dE/E_max = {de:.1e}, dS/peak = {ds:.1e}")
+ok &= check("past the peak", a["S_load"][-1] < 0.71 * peak, f"end {a['S_load'][-1]:.3e}, peak {peak:.3e}")
+sys.exit(0 if ok else 1)
