@@ -1,0 +1,45 @@
+#!/bin/sh
+# Build the libFuzzer targets with clang (-fsanitize=fuzzer,address,undefined)
+# and run each for a bounded time.
+#
+#   fuzz/run.sh [SECONDS_PER_TARGET]     (default 120)
+#
+# Build and corpora go to $LINKFEM_FUZZ_BUILD (default build-fuzz/ in the
+# source tree); the seeds (tests/bad_inputs, inputs, tests/data) are only read.
+# A crash leaves its input as build-fuzz/crash-<target>-*; reproduce it with
+#   build-fuzz/fuzz_deck build-fuzz/crash-deck-...
+# The last lines of each log (build-fuzz/<target>.log) give the executions.
+set -eu
+seconds=${1:-120}
+src=$(cd "$(dirname "$0")/.." && pwd)
+build=${LINKFEM_FUZZ_BUILD:-$src/build-fuzz}
+cxx=${CXX:-clang++}
+mkdir -p "$build"
+
+flags="-std=c++20 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
+       -fno-omit-frame-pointer -I$src/src $(pkg-config --cflags eigen3)"
+util="$src/src/util/error.cpp"
+# shellcheck disable=SC2086
+$cxx $flags -o "$build/fuzz_deck" "$src/fuzz/fuzz_deck.cpp" "$src"/src/deck/*.cpp $util
+# shellcheck disable=SC2086
+$cxx $flags -o "$build/fuzz_packing" "$src/fuzz/fuzz_packing.cpp" "$src/src/packing/packing_io.cpp" \
+  "$src/src/packing/packing.cpp" $util
+
+status=0
+for target in deck packing; do
+  corpus="$build/corpus_$target"
+  mkdir -p "$corpus"
+  if [ $target = deck ]; then
+    seeds="$src/tests/bad_inputs/decks $src/inputs"
+  else
+    seeds="$src/tests/bad_inputs/packings $src/tests/data"
+  fi
+  echo "fuzz_$target: ${seconds} s"
+  # shellcheck disable=SC2086
+  "$build/fuzz_$target" -max_total_time="$seconds" -max_len=8192 -timeout=10 -rss_limit_mb=2048 \
+    -dict="$src/fuzz/$target.dict" -print_final_stats=1 -artifact_prefix="$build/crash-$target-" \
+    "$corpus" $seeds > "$build/fuzz_$target.log" 2>&1 || status=1
+  grep -E "stat::number_of_executed_units|stat::peak_rss_mb|Done [0-9]+ runs|ERROR|SUMMARY" \
+    "$build/fuzz_$target.log" || true
+done
+exit $status
