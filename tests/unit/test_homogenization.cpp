@@ -284,8 +284,9 @@ TEST_P(RandomPacking, PropertiesOfDe) {
   EXPECT_LT(rel(D, ref.D), 1e-8) << "PETSc D =\n" << D << "\ndense D =\n" << ref.D;
 }
 
+// I_R = 1.0 leaves 2 rattlers in the 100-particle packing: the peel is exercised.
 INSTANTIATE_TEST_SUITE_P(Yade, RandomPacking,
-                         ::testing::Values(std::make_tuple(100, 1.05), std::make_tuple(400, 1.05),
+                         ::testing::Values(std::make_tuple(100, 1.0), std::make_tuple(100, 1.05), std::make_tuple(400, 1.05),
                                            std::make_tuple(100, 1.3)));
 
 // ----------------------------------------------------------------- invariance
