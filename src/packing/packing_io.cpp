@@ -65,8 +65,9 @@ Eigen::Vector3d parse_cell(const std::vector<Word>& words, size_t first, const s
   return c;
 }
 
-/// Reject two particles at (nearly) one place: they make a singular model.
-/// A cell list keeps this O(N); `lines` gives each particle's line.
+}  // namespace
+
+// A cell list keeps this O(N).
 void check_coincident(const Packing& p, const std::vector<int>& lines, const std::string& name) {
   double rmin = *std::min_element(p.r.begin(), p.r.end());
   const double tol = 1e-9 * rmin;
@@ -107,8 +108,6 @@ void check_coincident(const Packing& p, const std::vector<int>& lines, const std
         }
   }
 }
-
-}  // namespace
 
 Packing parse_packing(const std::string& text, const std::string& name,
                       const std::optional<Eigen::Vector3d>& cell) {

@@ -19,6 +19,11 @@ Packing read_packing(const std::string& path, const std::optional<Eigen::Vector3
 Packing parse_packing(const std::string& text, const std::string& name,
                       const std::optional<Eigen::Vector3d>& cell = std::nullopt);
 
+/// Reject two particles at (nearly) one place (closer than 1e-9 of the smaller
+/// radius, across the periodic boundary too): they make a singular model.
+/// `lines` gives each particle's line in the file `name`, for the message.
+void check_coincident(const Packing& p, const std::vector<int>& lines, const std::string& name);
+
 /// Write `# cell Cx Cy Cz` and `x y z r` lines with round-trip precision.
 /// Writes to path.tmp and renames, so a crash never leaves a half file.
 void write_packing(const std::string& path, const Packing& p);

@@ -90,6 +90,9 @@ linkfem_bad_input(generate_too_few "decks/generate_too_few.in:3:18: Packing: the
 # ---- geometry: the cell and the particles
 linkfem_bad_input(cell_too_small
   "decks/cell_too_small.in:6:1: interaction range 2*I_R*R = 2.1 (I_R 1.05, largest R 1) is not smaller than the smallest cell side 2")
+linkfem_bad_input(coincident_particles
+  "decks/coincident_particles.in:6:1: particle coincides with the particle on line 5")
+linkfem_bad_input(coincident_tiny "decks/coincident_tiny.in:6:1: particle coincides with the particle on line 5")
 linkfem_bad_input(particle_outside_cell
   "decks/particle_outside_cell.in:5:12: Particle 1: particle 1 lies outside the cell [0, C)")
 
