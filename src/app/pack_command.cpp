@@ -25,10 +25,11 @@ const char* kPackUsage =
     "  --radius R            particle radius (default 1)\n"
     "  --out FILE            packing file to write ('# cell C C C', then 'x y z r')\n"
     "  --polydispersity P    radii uniform in R(1 +- P), 0 <= P <= 0.3 (default 0)\n"
-    "  --overlap-target X    stop at mean overlap/R below X (default 1e-5)\n"
+    "  --overlap-target X    stop at mean overlap/R below X (default 3e-4)\n"
     "  --max-overlap X       clean-up: largest overlap/R in the file (default 1e-3)\n"
     "  --phi-start X         packing fraction of the random start (default 0.70)\n"
-    "  --force-tol X         FIRE: rms force / mean contact force at a minimum (default 1e-6)\n"
+    "  --force-tol X         FIRE: rms force / mean contact force at the end (default 1e-4)\n"
+    "  --max-iterations K    FIRE iterations of the final relaxation (default 20000)\n"
     "  --threads T           threads (default: all; the result does not depend on it)\n"
     "  --json                print the report as JSON\n"
     "  --quiet               no progress lines on stderr\n";
@@ -68,7 +69,8 @@ int pack_command(int argc, char** argv) {
       if (a == "--quiet") { quiet = true; continue; }
       static const char* with_value[] = {"--n", "--seed", "--radius", "--out", "--polydispersity",
                                          "--overlap-target", "--max-overlap", "--phi-start",
-                                         "--threads", "--force-tol"};
+                                         "--threads", "--force-tol",
+                                         "--max-iterations"};
       bool known = false;
       for (const char* w : with_value) known = known || a == w;
       if (!known) {
@@ -99,6 +101,9 @@ int pack_command(int argc, char** argv) {
         opt.max_overlap = to_double(a, v);
       } else if (a == "--phi-start") {
         opt.phi_start = to_double(a, v);
+      } else if (a == "--max-iterations") {
+        opt.max_final_iterations = to_integer(a, v);
+        if (opt.max_final_iterations < 1) throw InputError("pack: --max-iterations must be >= 1");
       } else if (a == "--force-tol") {
         opt.force_tol = to_double(a, v);
       } else if (a == "--threads") {

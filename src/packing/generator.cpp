@@ -11,7 +11,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <sstream>
 #include <thread>
 
@@ -40,6 +39,7 @@ void check_options(const GeneratorOptions& o) {
   if (!(o.max_overlap >= 0 && o.max_overlap < 0.1)) bad("pack: max_overlap must be in [0, 0.1)");
   if (!(o.force_tol > 0 && o.force_tol < 0.1)) bad("pack: force_tol must be in (0, 0.1)");
   if (o.threads < 0) bad("pack: threads must be >= 0");
+  if (o.max_final_iterations < 1) bad("pack: max_final_iterations must be >= 1");
 }
 
 struct Saved {
@@ -93,12 +93,6 @@ Packing generate_packing(const GeneratorOptions& opt, GeneratorReport* report) {
 
   FireOptions fo;
   fo.force_tol = opt.force_tol;
-  if (getenv("PACK_PI")) const_cast<GeneratorOptions&>(opt).progress_interval = atof(getenv("PACK_PI"));
-  if (getenv("FIRE_DTMAX")) fo.dt_max = atof(getenv("FIRE_DTMAX"));
-  if (getenv("FIRE_DT0")) fo.dt0 = atof(getenv("FIRE_DT0"));
-  if (getenv("FIRE_ALPHA")) fo.alpha0 = atof(getenv("FIRE_ALPHA"));
-  if (getenv("FIRE_NDELAY")) fo.n_delay = atoi(getenv("FIRE_NDELAY"));
-  if (getenv("FIRE_FALPHA")) fo.f_alpha = atof(getenv("FIRE_FALPHA"));
   int stage_no = 0;
   double last_print = 0;
   fo.on_report = [&](std::int64_t it, const ForceSums& fs) {
@@ -122,6 +116,10 @@ Packing generate_packing(const GeneratorOptions& opt, GeneratorReport* report) {
     if (phi_target != phi) s.scale(std::cbrt(phi / phi_target));
     ++stage_no;
     fo.force_tol = tol;
+    const bool strict = tol <= opt.force_tol;
+    // Stages on the way only need a rough minimum; the final one is bounded
+    // so that a marginal packing cannot run for ever (its residual is reported).
+    fo.max_iterations = strict ? opt.max_final_iterations : 5000;
     fo.min_mean_overlap = 0.5 * min_overlap;  // per R → per diameter
     const FireResult fr = fire_minimize(s, fo);
     GeneratorStage st;
@@ -133,7 +131,10 @@ Packing generate_packing(const GeneratorOptions& opt, GeneratorReport* report) {
     st.jammed = !fr.unjammed;
     st.converged = fr.converged;
     st.too_soft = fr.too_soft;
-    st.strict = tol <= opt.force_tol;
+    st.strict = strict;
+    st.force_residual = fr.sums.contacts && fr.sums.overlap_sum > 0
+                            ? std::sqrt(fr.sums.f2 / n) / (fr.sums.overlap_sum / fr.sums.contacts)
+                            : 0.0;
     rep.stages.push_back(st);
     rep.iterations += fr.iterations;
     if (opt.progress) {
@@ -249,6 +250,8 @@ Packing generate_packing(const GeneratorOptions& opt, GeneratorReport* report) {
   rep.phi_jammed = p.packing_fraction();
   rep.jammed = contact_stats(p, 0.0, threads);
   rep.energy_per_particle = hi_stage.energy_per_particle;
+  rep.force_residual = hi_stage.force_residual;
+  rep.converged = hi_stage.converged;
   rep.pressure = hi_stage.pressure;
 
   // 4. Clean-up: if any overlap exceeds max_overlap·R, expand positions and
@@ -310,6 +313,8 @@ std::string report_to_json(const GeneratorReport& r) {
     << ",\n  \"mean_overlap_R\": " << r.touching.mean_overlap
     << ",\n  \"max_overlap_R\": " << r.touching.max_overlap
     << ",\n  \"energy_per_particle\": " << r.energy_per_particle
+    << ",\n  \"force_residual\": " << r.force_residual
+    << ",\n  \"converged\": " << (r.converged ? "true" : "false")
     << ",\n  \"pressure\": " << r.pressure << ",\n  \"cleanup_scale\": " << r.cleanup_scale
     << ",\n  \"touch_tol\": " << r.touch_tol << ",\n  \"iterations\": " << r.iterations
     << ",\n  \"list_builds\": " << r.list_builds << ",\n  \"threads\": " << r.threads
@@ -318,7 +323,7 @@ std::string report_to_json(const GeneratorReport& r) {
     const auto& s = r.stages[k];
     o << (k ? ", " : "") << "{\"phi\": " << s.phi << ", \"energy_per_particle\": "
       << s.energy_per_particle << ", \"mean_overlap_R\": " << s.mean_overlap
-      << ", \"iterations\": " << s.iterations << ", \"jammed\": " << (s.jammed ? "true" : "false")
+      << ", \"force_residual\": " << s.force_residual << ", \"iterations\": " << s.iterations << ", \"jammed\": " << (s.jammed ? "true" : "false")
       << ", \"converged\": " << (s.converged ? "true" : "false") << ", \"strict\": " << (s.strict ? "true" : "false")
       << "}";
   }
@@ -338,12 +343,14 @@ std::string report_summary(const GeneratorReport& r) {
       "packing: N = %lld, seed %llu, R = %g, cell C = %.10g\n"
       "  phi = %.6f (jammed state %.6f, %zu stages, %lld FIRE iterations)\n"
       "  contacts at jamming: z = %.4f without rattlers (%.2f %% rattlers), %.4f with them\n"
+      "  final force residual %.1e of the mean contact force (%s)\n"
       "  overlaps after clean-up: mean %.2e R, max %.2e R (clean-up scale %.3e)\n"
       "  pairs within 2R(1 + %.0e): %lld, z = %.4f without rattlers\n"
       "  wall time %.2f s on %d thread%s\n",
       static_cast<long long>(r.n), static_cast<unsigned long long>(r.seed), r.radius, r.cell,
       r.phi, r.phi_jammed, r.stages.size(), static_cast<long long>(r.iterations), j.z_nonrattler,
-      j.particles ? 100.0 * j.rattlers / j.particles : 0.0, j.z_all, t.mean_overlap,
+      j.particles ? 100.0 * j.rattlers / j.particles : 0.0, j.z_all, r.force_residual,
+      r.converged ? "converged" : "iteration limit", t.mean_overlap,
       t.max_overlap, r.cleanup_scale - 1, r.touch_tol, static_cast<long long>(t.contacts),
       t.z_nonrattler, r.wall_s, r.threads, r.threads == 1 ? "" : "s");
   return buf;

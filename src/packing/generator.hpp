@@ -20,9 +20,10 @@ struct GeneratorOptions {
   double radius = 1.0;            ///< mean radius R (length unit of the packing)
   double polydispersity = 0.0;    ///< radii uniform in R(1 ± p), 0 <= p <= 0.3
   double phi_start = 0.70;        ///< φ of the random start (above jamming)
-  double overlap_target = 1e-5;   ///< stop when the mean overlap / R of the contacts is below this
+  double overlap_target = 3e-4;   ///< stop when the mean overlap / R of the contacts is below this
   double max_overlap = 1e-3;      ///< clean-up: largest overlap / R left in the written packing
-  double force_tol = 1e-6;        ///< FIRE: rms force / mean contact force at a minimum
+  double force_tol = 1e-4;        ///< FIRE: rms force / mean contact force at the final minimum
+  std::int64_t max_final_iterations = 20000;  ///< FIRE iterations allowed for the final relaxation
   int threads = 0;                ///< 0: all hardware threads (results do not depend on it)
   /// Progress lines (every `progress_interval` seconds of wall time); nullptr: quiet.
   std::function<void(const std::string&)> progress;
@@ -36,6 +37,7 @@ struct GeneratorStage {
   double mean_overlap = 0;         ///< mean overlap / R of the contacts
   double pressure = 0;             ///< virial pressure, k = 1, lengths in mean diameters
   std::int64_t iterations = 0;
+  double force_residual = 0;       ///< rms force / mean contact force at the end
   bool jammed = false;             ///< energy did not vanish
   bool converged = false;          ///< reached the stage's force tolerance
   bool too_soft = false;           ///< stopped: overlaps fell far below the target (then compressed)
@@ -54,6 +56,8 @@ struct GeneratorReport {
   double touch_tol = 1e-3;
   double energy_per_particle = 0;  ///< at the accepted state (k = 1, mean diameter 1)
   double pressure = 0;
+  double force_residual = 0;       ///< rms force / mean contact force of the accepted state
+  bool converged = false;          ///< the accepted state reached force_tol
   double cleanup_scale = 1;        ///< factor applied to positions and cell by the clean-up
   std::int64_t iterations = 0;     ///< FIRE iterations in all stages
   std::int64_t list_builds = 0;

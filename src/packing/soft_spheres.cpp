@@ -37,6 +37,7 @@ ForceSums compute_forces(SoftSpheres& s) {
   const std::size_t nb = block_count(n);
   std::vector<ForceSums> part(nb);
   const Eigen::Vector3d box = s.box;
+  const Eigen::Vector3d inv_box = box.cwiseInverse();
   parallel_blocks(nb, s.threads, [&](std::size_t b) {
     ForceSums acc;
     const std::size_t lo = b * kPackingBlock, hi = std::min(n, lo + kPackingBlock);
@@ -46,7 +47,8 @@ ForceSums compute_forces(SoftSpheres& s) {
       const double ri = s.r[i];
       for (std::int64_t m = s.list.start[i]; m < s.list.start[i + 1]; ++m) {
         const std::int32_t j = s.list.nbr[m];
-        const Eigen::Vector3d d = min_image(s.x[j] - xi, box);
+        Eigen::Vector3d d = s.x[j] - xi;
+        for (int k = 0; k < 3; ++k) d[k] -= box[k] * std::nearbyint(d[k] * inv_box[k]);
         const double sig = ri + s.r[j];
         const double d2 = d.squaredNorm();
         if (d2 >= sig * sig) continue;
@@ -64,9 +66,10 @@ ForceSums compute_forces(SoftSpheres& s) {
         }
       }
       s.f[i] = fi;
-      acc.f2 += fi.squaredNorm();
-      acc.fv += fi.dot(s.v[i]);
-      acc.v2 += s.v[i].squaredNorm();
+      const double f2 = fi.squaredNorm(), fv = fi.dot(s.v[i]), v2 = s.v[i].squaredNorm();
+      acc.f2 += f2;
+      acc.fv += fv;
+      acc.v2 += v2;
     }
     part[b] = acc;
   });

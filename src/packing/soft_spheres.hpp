@@ -24,6 +24,7 @@ struct SoftSpheres {
   int threads = 1;                                ///< threads for the loops (no effect on results)
   std::int64_t builds = 0;                        ///< number of list builds so far
 
+
   std::size_t size() const { return x.size(); }
   /// φ = Σ (4/3)π r³ / V.
   double packing_fraction() const;
