@@ -1,0 +1,135 @@
+#!/usr/bin/python3
+"""The rotation study (MODEL.md §6; the study's figs. 18-21): runs
+inputs/rotation_study.in for a set of load orientations (rotation about z of
+the load against the cell) in uniaxial tension and in pure shear, and writes
+  OUT/<mode>_<angle>/steps.csv (one stress-strain curve per orientation),
+  OUT/summary.json (elastic slope, peak, strain at peak, post-peak energy, links
+    broken per case), and the PNGs
+  FIGS/rotation_tension.png, FIGS/rotation_shear.png (curves, like figs. 18, 20),
+  FIGS/rotation_damage_<mode>_<angle>.png (links with omega > 0.9 at the end of the
+    run, 3-D, like figs. 19, 21) for the first and last angle.
+usage: plot_rotation_study.py --linkfem EXE [--out DIR] [--figures DIR] [--angles 0 15 30 45]
+       [--packing FILE] [--steps N] [-j 2]"""
+import argparse
+import concurrent.futures as cf
+import csv
+import json
+import os
+import re
+import subprocess
+import sys
+import xml.etree.ElementTree as ET
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+
+
+def deck_text(mode, angle, outdir, packing, steps):
+    with open(os.path.join(ROOT, "inputs", "rotation_study.in")) as f:
+        text = f.read()
+    text = text.replace('"packings/yade_N400.txt"', f'"{os.path.abspath(packing)}"')
+    load = (f"Load uniaxial angles {angle} 0 strain 1.5e-3 steps {steps}" if mode == "tension"
+            else f"Load shear angle {angle} strain 3e-3 steps {steps}")
+    text = re.sub(r"^Load .*$", load, text, flags=re.M)
+    return re.sub(r'^Output dir .*$', f'Output dir "{outdir}"', text, flags=re.M)
+
+
+def run_case(exe, mode, angle, out, packing, steps):
+    d = os.path.join(out, f"{mode}_{angle:g}")
+    os.makedirs(d, exist_ok=True)
+    deck = os.path.join(d, "case.in")
+    with open(deck, "w") as f:
+        f.write(deck_text(mode, angle, d, packing, steps))
+    p = subprocess.run([exe, deck], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    with open(os.path.join(d, "log.txt"), "w") as f:
+        f.write(p.stdout)
+    return mode, angle, d, p.returncode
+
+
+def read_steps(path):
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    return {k: np.array([float(r[k]) for r in rows]) for k in rows[0] if k != "control"}
+
+
+def last_links(d):
+    vtk = os.path.join(d, "vtk")
+    files = sorted(f for f in os.listdir(vtk) if f.startswith("links"))
+    root = ET.parse(os.path.join(vtk, files[-1])).getroot()
+    return {a.get("Name"): np.array(a.text.split(), dtype=float) for a in root.iter("DataArray") if a.text}
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--linkfem", required=True)
+    ap.add_argument("--out", default="out/rotation")
+    ap.add_argument("--figures", default=os.path.join(ROOT, "docs", "figures"))
+    ap.add_argument("--angles", type=float, nargs="+", default=[0, 15, 30, 45])
+    ap.add_argument("--modes", nargs="+", default=["tension", "shear"])
+    ap.add_argument("--packing", default=os.path.join(ROOT, "inputs", "packings", "yade_N400.txt"))
+    ap.add_argument("--steps", type=int, default=75, help="nominal increments to the final strain")
+    ap.add_argument("-j", type=int, default=2)
+    a = ap.parse_args()
+    os.makedirs(a.figures, exist_ok=True)
+    cases = [(m, ang) for m in a.modes for ang in a.angles]
+    with cf.ThreadPoolExecutor(a.j) as ex:
+        results = list(ex.map(lambda c: run_case(a.linkfem, c[0], c[1], a.out, a.packing, a.steps), cases))
+    summary = {}
+    for mode in a.modes:
+        fig, ax = plt.subplots(figsize=(6, 4.2))
+        for m, ang, d, rc in results:
+            if m != mode or not os.path.exists(os.path.join(d, "steps.csv")):
+                continue
+            s = read_steps(os.path.join(d, "steps.csv"))
+            i = int(np.argmax(s["S_load"]))
+            summary[f"{mode}_{ang:g}"] = {
+                "exit_code": rc, "steps": int(len(s["step"])),
+                "elastic_slope": float(s["S_load"][0] / s["E_load"][0]),
+                "peak_stress": float(s["S_load"][i]), "strain_at_peak": float(s["E_load"][i]),
+                "energy_to_peak": float(s["w_ext"][i]),
+                "post_peak_energy": float(s["w_ext"][-1] - s["w_ext"][i]),
+                "end_stress_ratio": float(s["S_load"][-1] / s["S_load"][i]),
+                "n_broken_end": int(s["n_broken"][-1]), "n_damaged_end": int(s["n_damaged"][-1]),
+            }
+            ax.plot(s["E_load"] * 1e3, s["S_load"] * 1e5, label=f"{ang:g}°")
+        ax.set_xlabel("driven strain ε'  [1e-3]" if mode == "tension" else "driven shear γ'  [1e-3]")
+        ax.set_ylabel("stress S'  [1e-5 k_N]")
+        n = sum(1 for line in open(a.packing) if line.strip() and not line.startswith("#"))
+        ax.set_title(f"{'uniaxial tension' if mode == 'tension' else 'pure shear'}, N = {n}, load rotated about z")
+        ax.legend(title="angle")
+        ax.grid(alpha=0.3)
+        fig.tight_layout()
+        fig.savefig(os.path.join(a.figures, f"rotation_{mode}.png"), dpi=120)
+        plt.close(fig)
+        for ang in (a.angles[0], a.angles[-1]):
+            d = os.path.join(a.out, f"{mode}_{ang:g}")
+            try:
+                L = last_links(d)
+            except (OSError, IndexError, ET.ParseError):
+                continue
+            pts = L["position"].reshape(-1, 2, 3)
+            om = L["omega"]
+            fig = plt.figure(figsize=(5.5, 5))
+            ax3 = fig.add_subplot(projection="3d")
+            for p, w in zip(pts, om):
+                if w > 0.9:
+                    ax3.plot(p[:, 0], p[:, 1], p[:, 2], color=plt.cm.inferno_r(min(1.0, (w - 0.9) / 0.1)), lw=1.5)
+            ax3.set_title(f"{mode} {ang:g}°: links with ω > 0.9 at the end")
+            ax3.set_xlabel("x"); ax3.set_ylabel("y"); ax3.set_zlabel("z")
+            fig.tight_layout()
+            fig.savefig(os.path.join(a.figures, f"rotation_damage_{mode}_{ang:g}.png"), dpi=110)
+            plt.close(fig)
+    with open(os.path.join(a.out, "summary.json"), "w") as f:
+        json.dump(summary, f, indent=1)
+    print(json.dumps(summary, indent=1))
+    return 0 if all(r[3] in (0, 4) for r in results) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
