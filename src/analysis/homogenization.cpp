@@ -2,6 +2,7 @@
 
 #include <mpi.h>
 
+#include <cstdio>
 #include <stdexcept>
 
 #include "elements/particle_link.hpp"
@@ -26,13 +27,20 @@ double global_value(const Model& m, Vec v, PetscInt row) {
 
 }  // namespace
 
-HomogenizationResult homogenize(const Model& model) {
+HomogenizationResult homogenize(const Model& model, const std::function<void(const std::string&)>& progress) {
   HomogenizationResult res;
   auto tic = MPI_Wtime();
+  const double t_begin = tic;
   auto lap = [&](const std::string& phase) {
     const double now = MPI_Wtime();
     res.timings[phase] += now - tic;
     tic = now;
+  };
+  auto report = [&](const std::string& what) {
+    if (!progress) return;
+    char buf[64];
+    std::snprintf(buf, sizeof buf, " (%.2f s)", MPI_Wtime() - t_begin);
+    progress(what + buf);
   };
   HistoryStore history(model);
   Assembler asm_(model, history);
@@ -71,6 +79,7 @@ HomogenizationResult homogenize(const Model& model) {
   PetscKSP ksp = make_linear_solver(model, Kc, P, &res.solver);
   LF_PETSC(KSPSetUp(ksp));
   lap("solver_setup");
+  report("assembled and set up " + res.solver);
 
   const PetscInt e0 = PetscInt(kDofsPerNode * model.control_node);
   PetscVec xp = asm_.create_vector(), b = asm_.create_vector(), x = asm_.create_vector(),
@@ -117,6 +126,7 @@ HomogenizationResult homogenize(const Model& model) {
     MPI_Allreduce(MPI_IN_PLACE, s.data(), 9, MPI_DOUBLE, MPI_SUM, model.comm);
     res.D_love_weber.col(k) = voigt(0.5 * (s + s.transpose()) / model.volume);
     lap("stress_recovery");
+    report("load case " + std::to_string(k + 1) + "/6: " + std::to_string(its) + " iterations");
   }
 
   PetscBool count = model.n_nodes() * kDofsPerNode <= 60000 ? PETSC_TRUE : PETSC_FALSE;

@@ -2,6 +2,7 @@
 /// Elastic homogenization (MODEL.md §3): six load cases, one unit component of E
 /// each; reactions on the E DOFs / V = columns of D_e, checked against the
 /// Love–Weber average σ = (1/V) Σ f ⊗ l.
+#include <functional>
 #include <map>
 #include <string>
 
@@ -26,6 +27,8 @@ struct HomogenizationResult {
 };
 
 /// Collective. Throws std::runtime_error if a solve does not converge.
-HomogenizationResult homogenize(const Model& model);
+/// `progress` (if set) receives one line per phase and load case, for long runs.
+HomogenizationResult homogenize(const Model& model,
+                                const std::function<void(const std::string&)>& progress = nullptr);
 
 }  // namespace linkfem

@@ -15,7 +15,12 @@ namespace {
 class HomogenizationRunner : public AnalysisRunner {
  public:
   int run(RunContext& ctx) override {
-    HomogenizationResult res = homogenize(ctx.model);
+    auto progress = [&](const std::string& line) {
+      if (!ctx.root) return;
+      std::printf("  homogenization: %s\n", line.c_str());
+      std::fflush(stdout);
+    };
+    HomogenizationResult res = homogenize(ctx.model, progress);
     for (const auto& [k, v] : ctx.timings) res.timings[k] = v;
     const double t0 = MPI_Wtime();
     if (ctx.root) {
