@@ -133,6 +133,7 @@ HomogenizationResult homogenize(const Model& model, const std::function<void(con
   LF_PETSC(PetscOptionsGetBool(nullptr, nullptr, "-linkfem_count_modes", &count, nullptr));
   if (count) {
     res.zero_energy_modes = count_zero_energy_modes(Kc);
+    if (res.zero_energy_modes > 0) res.mechanism_particles = mechanism_particles(model, ksp, cons, 100);
     lap("mode_count");
   }
   res.constants = elastic_constants(0.5 * (res.D + res.D.transpose()));

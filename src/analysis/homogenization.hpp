@@ -5,6 +5,7 @@
 #include <functional>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "analysis/elastic_constants.hpp"
 #include "model/model.hpp"
@@ -19,6 +20,7 @@ struct HomogenizationResult {
   AnalyticEstimate analytic;          ///< (26)–(27) for the links' k_N, k_S
   double sum_area_length = 0;         ///< Σ A_c L_c
   long zero_energy_modes = -1;        ///< nullity of the constrained K (-1: not counted)
+  std::vector<Index> mechanism_particles;  ///< input indices of particles in those modes (first 100)
   int iterations[6] = {0, 0, 0, 0, 0, 0};
   double matrix_nonzeros = 0;         ///< stored entries of K (global)
   double matrix_mallocs = 0;          ///< mallocs during assembly: 0 = exact preallocation

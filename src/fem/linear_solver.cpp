@@ -2,6 +2,7 @@
 
 #include <petscmat.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -169,6 +170,54 @@ long count_zero_energy_modes(Mat Kc) {
   (void)Kc;
   return -1;
 #endif
+}
+
+std::vector<Index> mechanism_particles(const Model& m, KSP ksp, const Constraints& c, size_t max_count) {
+  Mat A;
+  LF_PETSC(KSPGetOperators(ksp, &A, nullptr));
+  PetscVec r, z;
+  LF_PETSC(MatCreateVecs(A, r.out(), z.out()));
+  PetscRandom rnd;
+  LF_PETSC(PetscRandomCreate(m.comm, &rnd));
+  LF_PETSC(PetscRandomSetSeed(rnd, 12345));
+  LF_PETSC(PetscRandomSeed(rnd));
+  LF_PETSC(VecSetRandom(r, rnd));
+  LF_PETSC(PetscRandomDestroy(&rnd));
+  PetscInt lo, hi;
+  LF_PETSC(VecGetOwnershipRange(r, &lo, &hi));
+  {
+    PetscScalar* a;
+    LF_PETSC(VecGetArray(r, &a));
+    for (PetscInt row : c.rows) a[row - lo] = 0;
+    for (PetscInt i = std::max<PetscInt>(lo, PetscInt(kDofsPerNode * m.control_node)); i < hi; ++i) a[i - lo] = 0;
+    LF_PETSC(VecRestoreArray(r, &a));
+  }
+  PC pc;
+  LF_PETSC(KSPGetPC(ksp, &pc));
+  LF_PETSC(PCApply(pc, r, z));
+  PetscReal zmax = 0;
+  LF_PETSC(VecNorm(z, NORM_INFINITY, &zmax));
+  // A regular component is O(1/λ_min) ≪ 1/ε; a mode's is O(1/ε): a gap of
+  // several orders of magnitude, so the threshold is not delicate.
+  std::vector<long> mine;
+  const PetscScalar* a;
+  LF_PETSC(VecGetArrayRead(z, &a));
+  for (Index n = lo / kDofsPerNode; n < hi / kDofsPerNode && n < m.n_particle_nodes; ++n) {
+    double big = 0;
+    for (int k = 0; k < kDofsPerNode; ++k) big = std::max(big, std::abs(a[kDofsPerNode * n + k - lo]));
+    if (big > 1e-3 * zmax) mine.push_back(long(m.node_particle[n]));
+  }
+  LF_PETSC(VecRestoreArrayRead(z, &a));
+  int n_mine = int(mine.size()), size = 1;
+  MPI_Comm_size(m.comm, &size);
+  std::vector<int> counts(size), displs(size, 0);
+  MPI_Allgather(&n_mine, 1, MPI_INT, counts.data(), 1, MPI_INT, m.comm);
+  for (int r2 = 1; r2 < size; ++r2) displs[r2] = displs[r2 - 1] + counts[r2 - 1];
+  std::vector<long> all(displs.back() + counts.back());
+  MPI_Allgatherv(mine.data(), n_mine, MPI_LONG, all.data(), counts.data(), displs.data(), MPI_LONG, m.comm);
+  std::sort(all.begin(), all.end());
+  if (all.size() > max_count) all.resize(max_count);
+  return std::vector<Index>(all.begin(), all.end());
 }
 
 double stabilization_from_options() {

@@ -38,6 +38,12 @@ PetscKSP make_linear_solver(const Model& m, Mat A, Mat P, std::string* descripti
 /// detection on an LDLᵀ factorisation; -1 if MUMPS is not available.
 long count_zero_energy_modes(Mat Kc);
 
+/// Input indices of the particles that take part in zero-energy modes: one
+/// application of the stabilised preconditioner to a random vector amplifies the
+/// modes' components by ~1/ε, so the nodes whose DOFs stand out are the
+/// mechanism (at most `max_count`, sorted; collective).
+std::vector<Index> mechanism_particles(const Model& m, KSP ksp, const Constraints& c, size_t max_count);
+
 /// Stabilisation ε from -linkfem_stabilization (default 1e-8).
 double stabilization_from_options();
 

@@ -36,6 +36,9 @@ void write_homogenization_json(const std::string& path, const Model& m, const Ho
   j.value("n_links_removed", long(s.n_links_removed));
   j.value("n_two_link_particles", long(s.n_two_link));
   j.value("zero_energy_modes", r.zero_energy_modes);
+  j.begin_array("mechanism_particles");
+  for (Index p : r.mechanism_particles) j.value("", long(p));
+  j.end_array();
   j.value("packing_fraction", s.packing_fraction);
   j.value("volume", m.volume);
   j.value("sum_link_length_over_volume", s.sum_link_length / m.volume);
@@ -71,6 +74,12 @@ std::string homogenization_summary(const Model& m, const ModelInput& in, const H
   o << buf;
   if (r.zero_energy_modes >= 0)
     o << "  zero-energy modes " << r.zero_energy_modes << " (handled by the stabilised preconditioner)\n";
+  if (!r.mechanism_particles.empty()) {
+    o << "  particles in them (input index" << (r.mechanism_particles.size() >= 100 ? ", first 100" : "") << "):";
+    for (size_t k = 0; k < r.mechanism_particles.size() && k < 20; ++k) o << " " << r.mechanism_particles[k];
+    if (r.mechanism_particles.size() > 20) o << " ... (all in homogenization.json)";
+    o << "\n";
+  }
   o << "  solver          " << r.solver << ", iterations";
   for (int k = 0; k < 6; ++k) o << " " << r.iterations[k];
   o << "\n\n  D_e (Voigt xx yy zz yz zx xy, engineering shear)\n";
