@@ -311,11 +311,12 @@ ParamValues parse_record(const Record& rec, const RecordShape& shape,
 
   if (shape.id) {
     const Token* t = c.peek();
+    if (!t || t->kind != Token::Kind::Number || !is_integer(t->number) || t->number < 0)
+      c.fail(c.here(), "expected a non-negative integer id" + after + ", got " + c.found());
     // Ids end up in int fields (material ids): a larger one must not wrap onto another.
-    if (!t || t->kind != Token::Kind::Number || !is_integer(t->number) || t->number < 0 ||
-        t->number > std::numeric_limits<int>::max())
-      c.fail(c.here(), "expected a non-negative integer id (at most " +
-                           std::to_string(std::numeric_limits<int>::max()) + ")" + after + ", got " + c.found());
+    if (t->number > std::numeric_limits<int>::max())
+      c.fail(c.here(), "id " + t->text + after + " is too large (at most " +
+                           std::to_string(std::numeric_limits<int>::max()) + ")");
     v.id_ = static_cast<long>(t->number);
     ++c.pos;
   }

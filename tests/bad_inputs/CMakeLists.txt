@@ -45,9 +45,9 @@ linkfem_bad_input(wrong_count
   "decks/wrong_count.in:4:12: Particle 0: key 'coords' expects 3 numbers, got 2 (then word 'radius')")
 linkfem_bad_input(non_integer_id "decks/non_integer_id.in:4:27: Links: key 'material' expects integers, got 1.5")
 linkfem_bad_input(negative_id
-  "decks/negative_id.in:5:10: Material: expected a non-negative integer id (at most 2147483647) after 'Material', got number -1")
+  "decks/negative_id.in:5:10: Material: expected a non-negative integer id after 'Material', got number -1")
 linkfem_bad_input(huge_id
-  "decks/huge_id.in:5:10: Material: expected a non-negative integer id (at most 2147483647) after 'Material', got number 4294967297")
+  "decks/huge_id.in:5:10: Material: id 4294967297 after 'Material' is too large (at most 2147483647)")
 linkfem_bad_input(huge_material_ref "decks/huge_material_ref.in:4:27: Links: material must be >= 0 and <= 2147483647, got 4294967297")
 linkfem_bad_input(huge_image "decks/huge_image.in:6:28: Link 0: image must be >= -2147483647 and <= 2147483647, got 4294967296")
 linkfem_bad_input(cell_two_sides "decks/cell_two_sides.in:3:1: Cell expects 1 value (cube) or 3 values (Cx Cy Cz), got 2")
