@@ -21,15 +21,15 @@ import json, statistics, sys
 n, tmp, seeds = sys.argv[1], sys.argv[2], sys.argv[3:]
 reps = [json.load(open("%s/r_%s_%s.json" % (tmp, n, s))) for s in seeds]
 med = lambda k: statistics.median(r[k] for r in reps)
-print("| %8s | %d | %.2f | %.2f–%.2f | %.4f | %.3f | %.3f | %.1e | %d |" % (
-    n, len(reps), med("wall_s"), min(r["wall_s"] for r in reps), max(r["wall_s"] for r in reps),
+print("| %8s | %d | %.2f | %.2f–%.2f | %.2f | %.4f | %.3f | %.3f | %.1e | %d |" % (
+    n, len(reps), med("wall_s"), min(r["wall_s"] for r in reps), max(r["wall_s"] for r in reps), med("cpu_s"),
     med("phi"), med("z_nonrattler"), med("rattler_fraction"), max(r["max_overlap_R"] for r in reps),
     med("iterations")))
 PY
 }
 
-echo "| N | runs | median wall s | range s | median φ | median z (no rattlers) | rattler fraction | max overlap/R | median FIRE iterations |"
-echo "|---|---|---|---|---|---|---|---|---|"
+echo "| N | runs | median wall s | range s | median CPU s | median φ | median z (no rattlers) | rattler fraction | max overlap/R | median FIRE iterations |"
+echo "|---|---|---|---|---|---|---|---|---|---|"
 run 1000 1 2 3 4 5
 run 10000 1 2 3
 run 100000 1

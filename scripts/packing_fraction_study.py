@@ -21,7 +21,7 @@ import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 FIELDS = ["n", "seed", "phi", "phi_jammed", "z_nonrattler", "rattler_fraction", "max_overlap_R",
-          "mean_overlap_R", "force_residual", "iterations", "wall_s", "threads"]
+          "mean_overlap_R", "force_residual", "iterations", "wall_s", "cpu_s", "threads"]
 
 
 def main():

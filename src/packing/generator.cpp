@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <sstream>
 #include <thread>
 
@@ -52,6 +53,7 @@ struct Saved {
 Packing generate_packing(const GeneratorOptions& opt, GeneratorReport* report) {
   check_options(opt);
   const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t cpu0 = std::clock();
   auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
@@ -274,6 +276,7 @@ Packing generate_packing(const GeneratorOptions& opt, GeneratorReport* report) {
   rep.list_builds = s.builds;
   rep.threads = threads;
   rep.wall_s = elapsed();
+  rep.cpu_s = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
   if (report) *report = std::move(rep);
   return p;
 }
@@ -318,7 +321,7 @@ std::string report_to_json(const GeneratorReport& r) {
     << ",\n  \"pressure\": " << r.pressure << ",\n  \"cleanup_scale\": " << r.cleanup_scale
     << ",\n  \"touch_tol\": " << r.touch_tol << ",\n  \"iterations\": " << r.iterations
     << ",\n  \"list_builds\": " << r.list_builds << ",\n  \"threads\": " << r.threads
-    << ",\n  \"wall_s\": " << r.wall_s << ",\n  \"stages\": [";
+    << ",\n  \"wall_s\": " << r.wall_s << ",\n  \"cpu_s\": " << r.cpu_s << ",\n  \"stages\": [";
   for (size_t k = 0; k < r.stages.size(); ++k) {
     const auto& s = r.stages[k];
     o << (k ? ", " : "") << "{\"phi\": " << s.phi << ", \"energy_per_particle\": "
@@ -346,13 +349,13 @@ std::string report_summary(const GeneratorReport& r) {
       "  final force residual %.1e of the mean contact force (%s)\n"
       "  overlaps after clean-up: mean %.2e R, max %.2e R (clean-up scale %.3e)\n"
       "  pairs within 2R(1 + %.0e): %lld, z = %.4f without rattlers\n"
-      "  wall time %.2f s on %d thread%s\n",
+      "  wall time %.2f s on %d thread%s (CPU time %.2f s)\n",
       static_cast<long long>(r.n), static_cast<unsigned long long>(r.seed), r.radius, r.cell,
       r.phi, r.phi_jammed, r.stages.size(), static_cast<long long>(r.iterations), j.z_nonrattler,
       j.particles ? 100.0 * j.rattlers / j.particles : 0.0, j.z_all, r.force_residual,
       r.converged ? "converged" : "iteration limit", t.mean_overlap,
       t.max_overlap, r.cleanup_scale - 1, r.touch_tol, static_cast<long long>(t.contacts),
-      t.z_nonrattler, r.wall_s, r.threads, r.threads == 1 ? "" : "s");
+      t.z_nonrattler, r.wall_s, r.threads, r.threads == 1 ? "" : "s", r.cpu_s);
   return buf;
 }
 

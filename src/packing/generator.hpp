@@ -63,6 +63,7 @@ struct GeneratorReport {
   std::int64_t list_builds = 0;
   std::vector<GeneratorStage> stages;
   double wall_s = 0;
+  double cpu_s = 0;                ///< CPU time of the process during the run (all threads)
   int threads = 1;
 };
 
