@@ -129,7 +129,8 @@ HomogenizationResult homogenize(const Model& model, const std::function<void(con
     report("load case " + std::to_string(k + 1) + "/6: " + std::to_string(its) + " iterations");
   }
 
-  PetscBool count = model.n_nodes() * kDofsPerNode <= 60000 ? PETSC_TRUE : PETSC_FALSE;
+  // Counting needs a sparse LDLᵀ factorisation (O(N²) in 3D): on by default for small cells.
+  PetscBool count = model.n_nodes() * kDofsPerNode <= 12000 ? PETSC_TRUE : PETSC_FALSE;
   LF_PETSC(PetscOptionsGetBool(nullptr, nullptr, "-linkfem_count_modes", &count, nullptr));
   if (count) {
     res.zero_energy_modes = count_zero_energy_modes(Kc);
