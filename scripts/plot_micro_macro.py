@@ -222,6 +222,8 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--vs-n", nargs="*", default=[])
     ap.add_argument("--vs-ksr", nargs="*", default=[])
+    ap.add_argument("--ksr-n", default="",
+                    help="I_R:N pairs, e.g. 1.3:800,5:400: keep only rows of that N for that I_R in --vs-ksr")
     ap.add_argument("--out", required=True)
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
@@ -230,7 +232,11 @@ def main():
         vs_n(rows, a.out)
         extrapolate(rows, a.out)
     if a.vs_ksr:
-        vs_ksr(read(a.vs_ksr), a.out)
+        rows = read(a.vs_ksr)
+        if a.ksr_n:
+            keep = {float(p.split(":")[0]): float(p.split(":")[1]) for p in a.ksr_n.split(",")}
+            rows = [r for r in rows if keep.get(r["ratio"], r["n"]) == r["n"]]
+        vs_ksr(rows, a.out)
 
 
 if __name__ == "__main__":
