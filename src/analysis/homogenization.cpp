@@ -130,7 +130,7 @@ HomogenizationResult homogenize(const Model& model, const std::function<void(con
   }
 
   // Counting needs a sparse LDLᵀ factorisation (O(N²) in 3D): on by default for small cells.
-  PetscBool count = model.n_nodes() * kDofsPerNode <= 12000 ? PETSC_TRUE : PETSC_FALSE;
+  PetscBool count = model.n_nodes() * kDofsPerNode <= 3000 ? PETSC_TRUE : PETSC_FALSE;
   LF_PETSC(PetscOptionsGetBool(nullptr, nullptr, "-linkfem_count_modes", &count, nullptr));
   if (count) {
     res.zero_energy_modes = count_zero_energy_modes(Kc);
