@@ -280,6 +280,25 @@ StepResult QuasiStaticSolver::evaluate_state(Vec u) {
   return r;
 }
 
+void QuasiStaticSolver::restore(const QuasiStaticProgress& p, const std::vector<double>& xc,
+                                const std::vector<double>& xp, const std::vector<double>& history) {
+  PetscInt n = 0;
+  LF_PETSC(VecGetLocalSize(xc_, &n));
+  if (PetscInt(xc.size()) != n || PetscInt(xp.size()) != n || history.size() != history_.committed_data().size())
+    throw std::runtime_error("restart: the checkpoint does not match this model's sizes on this rank");
+  for (auto [v, src] : {std::pair{xc_.get(), &xc}, std::pair{xp_.get(), &xp}}) {
+    PetscScalar* a;
+    LF_PETSC(VecGetArray(v, &a));
+    std::copy(src->begin(), src->end(), a);
+    LF_PETSC(VecRestoreArray(v, &a));
+  }
+  history_.committed_data() = history;
+  history_.rollback();
+  progress_ = p;
+  dis_tau_prev_ = p.dis_tau_prev;
+  resume_ = true;
+}
+
 QuasiStaticOutcome QuasiStaticSolver::run(const std::vector<LoadSegment>& segments,
                                           const std::function<void(const StepResult&)>& on_step,
                                           std::string* message) {
@@ -298,14 +317,24 @@ QuasiStaticOutcome QuasiStaticSolver::run(const std::vector<LoadSegment>& segmen
   LF_PETSC(SNESSetTolerances(snes_, 1e-10 * f_scale, 1e-9, 1e-14, 25, 100000));
   LF_PETSC(SNESSetFromOptions(snes_));
 
-  StepResult last = evaluate_state(u_);
-  long step = 0;
-  for (size_t si = 0; si < segments.size(); ++si) {
+  // A restart (restore()) goes on inside the segment it stopped in, from the
+  // loop state of its last committed step.
+  const bool resume = resume_;
+  resume_ = false;
+  StepResult last = resume ? progress_.last : evaluate_state(u_);
+  long step = resume ? progress_.step : 0;
+  for (size_t si = resume ? progress_.segment : 0; si < segments.size(); ++si) {
     const LoadSegment& seg = segments[si];
+    const bool resuming = resume && si == progress_.segment;
+    if (resuming) LF_PETSC(VecCopy(xc_, x_));  // set_frame() rebuilds xc_ from u_
     set_frame(seg.frame);
+    if (resuming) {
+      LF_PETSC(VecCopy(x_, xc_));
+      LF_PETSC(MatMult(M_, xc_, u_));
+    }
     dissipation_ = false;
     const std::vector<PetscInt> all_rows = rows_;
-    const Vec6 eps_start = control_values(xc_);
+    const Vec6 eps_start = resuming ? progress_.eps_start : control_values(xc_);
     const int kd = seg.frame.driven;
     const double a0 = kd >= 0 ? eps_start[kd] : 0.0;
     const double dl = 1.0 / double(seg.steps);  // nominal increment of λ ∈ [0, 1]
@@ -316,6 +345,14 @@ QuasiStaticOutcome QuasiStaticSolver::run(const std::vector<LoadSegment>& segmen
     int easy = 0, cuts = 0;
     bool forced_done = false;
     StepResult before_last = last;
+    if (resuming) {
+      const QuasiStaticProgress& p = progress_;
+      peak = p.peak, tau0 = p.tau0, tau_factor = p.tau_factor;
+      lambda = p.lambda, factor = p.factor, easy = p.easy;
+      before_last = p.before_last;
+      dissipation_ = p.dissipation;
+      if (dissipation_) rows_.erase(std::remove(rows_.begin(), rows_.end(), e0_ + kd), rows_.end());
+    }
     while (true) {
       double lam_next = lambda;
       if (dissipation_) {
@@ -441,7 +478,6 @@ QuasiStaticOutcome QuasiStaticSolver::run(const std::vector<LoadSegment>& segmen
       r.ksp_its = int(lits);
       r.cuts = cuts;
       r.reason = SNESConvergedReasons[reason];
-      on_step(r);
       before_last = last;
       last = r;
       lambda = lam_next;
@@ -460,6 +496,7 @@ QuasiStaticOutcome QuasiStaticSolver::run(const std::vector<LoadSegment>& segmen
         factor *= 2;
         easy = 0;
       }
+      bool stop = false;
       if (loading) {
         peak = std::max(peak, std::abs(r.S_load));
         if (settings_.stop_ratio > 0 && peak > 0 && std::abs(r.S_load) < settings_.stop_ratio * peak &&
@@ -467,11 +504,11 @@ QuasiStaticOutcome QuasiStaticSolver::run(const std::vector<LoadSegment>& segmen
           if (message)
             *message = "load segment " + std::to_string(si + 1) + ": |S_load| fell below " +
                        std::to_string(settings_.stop_ratio) + " x its peak " + std::to_string(peak);
-          return QuasiStaticOutcome::Stopped;
+          stop = true;
         }
         // Past the peak (the stress fell for a step while damage grew): switch to
         // dissipation control, its first increment the energy of the last step.
-        if (!dissipation_ && settings_.dissipation_after_peak && r.n_damaged > 0 &&
+        if (!stop && !dissipation_ && settings_.dissipation_after_peak && r.n_damaged > 0 &&
             std::abs(r.S_load) < std::abs(before_last.S_load) && std::abs(r.S_load) < peak) {
           const double g = 0.5 * (before_last.S_load * (r.E_load - before_last.E_load) -
                                   before_last.E_load * (r.S_load - before_last.S_load));
@@ -485,6 +522,12 @@ QuasiStaticOutcome QuasiStaticSolver::run(const std::vector<LoadSegment>& segmen
           }
         }
       }
+      // The loop state after this step, complete before on_step() sees it (a
+      // checkpoint written there restarts exactly here).
+      progress_ = {step, si, eps_start, lambda, factor, easy, peak, dissipation_,
+                   tau0, tau_factor, dis_tau_prev_, last, before_last};
+      on_step(r);
+      if (stop) return QuasiStaticOutcome::Stopped;
     }
     rows_ = all_rows;
     dissipation_ = false;

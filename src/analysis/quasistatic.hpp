@@ -76,6 +76,22 @@ struct StepResult {
 
 enum class QuasiStaticOutcome { Completed, Stopped, StepTooSmall };
 
+/// Where the step loop stands after a committed step: everything run() needs,
+/// besides the solution vectors and the committed history, to go on from there
+/// exactly as an uninterrupted run would (restart).
+struct QuasiStaticProgress {
+  long step = 0;         ///< committed steps so far
+  size_t segment = 0;    ///< 0-based index of the load segment in progress
+  Vec6 eps_start = Vec6::Zero();  ///< frame strains at the start of that segment
+  double lambda = 0;     ///< load parameter reached in the segment, ∈ [0, 1]
+  double factor = 1;     ///< current step as a fraction of the nominal increment
+  int easy = 0;          ///< consecutive easy steps
+  double peak = 0;       ///< |S_load| peak of the segment so far
+  bool dissipation = false;       ///< the next step is dissipation controlled
+  double tau0 = 0, tau_factor = 1, dis_tau_prev = 0;  ///< dissipation control (per volume)
+  StepResult last, before_last;   ///< the last two committed steps
+};
+
 class QuasiStaticSolver {
  public:
   /// Collective. Builds the matrices and the SNES (options prefix none).
@@ -93,6 +109,16 @@ class QuasiStaticSolver {
   HistoryStore& history() { return history_; }
   /// Global displacement vector u = M x of the last committed step.
   Vec displacement() const { return u_; }
+  /// Unknowns x (particle DOFs, frame strains) of the last and the one before
+  /// the last committed step, and the loop position (for a checkpoint).
+  Vec committed_unknowns() const { return xc_; }
+  Vec previous_unknowns() const { return xp_; }
+  const QuasiStaticProgress& progress() const { return progress_; }
+  /// Make the next run() continue after a checkpointed step: `xc`, `xp` are this
+  /// rank's parts of committed_unknowns() and previous_unknowns(), `history` the
+  /// committed history of this rank's links (HistoryStore layout). Collective.
+  void restore(const QuasiStaticProgress& p, const std::vector<double>& xc, const std::vector<double>& xp,
+               const std::vector<double>& history);
   /// Description of the SNES/KSP/PC in use.
   std::string solver_description() const;
 
@@ -123,6 +149,8 @@ class QuasiStaticSolver {
   PetscInt e0_ = 0;
   LoadFrame frame_;
   bool kr_ready_ = false;
+  QuasiStaticProgress progress_;  // after the last committed step
+  bool resume_ = false;           // run() starts from progress_ (restore())
 };
 
 }  // namespace linkfem

@@ -1,6 +1,7 @@
 // `Analysis quasistatic`: load segments (Load records) under mixed macroscopic
-// control, solved step by step with SNES; OUTDIR/steps.csv after every step and
-// VTK files of particles and links at chosen steps.
+// control, solved step by step with SNES; OUTDIR/steps.csv and OUTDIR/results.h5
+// after every step, OUTDIR/checkpoint.h5 for a restart, and VTK files of
+// particles and links at chosen steps.
 #include <petscsys.h>
 
 #include <cmath>
@@ -13,6 +14,7 @@
 #include "fem/linear_solver.hpp"
 #include "model/model.hpp"
 #include "model/model_input.hpp"
+#include "output/hdf5_results.hpp"
 #include "output/steps_csv.hpp"
 #include "output/vtk_writer.hpp"
 #include "registry/analysis_registry.hpp"
@@ -43,6 +45,9 @@ ParamSpec params() {
          "driven strain")
       .text("auto");
   s.integer("vtk_every", "VTK output every this many steps (0: only the last step; -1: none)").min(-1).value(0);
+  s.integer("checkpoint_every", "OUTDIR/checkpoint.h5 every this many steps and at the end (0: none)")
+      .min(0)
+      .value(1);
   s.check([](const ParamValues& v) {
     const long m = v.integer("max_step");
     if (m & (m - 1)) throw v.error("max_step", "max_step must be a power of 2 (got " + std::to_string(m) + ")");
@@ -50,22 +55,81 @@ ParamSpec params() {
   return s;
 }
 
+/// A PETSc option's text value ("" when not given).
+std::string string_option(const char* name) {
+  char value[4096] = "";
+  PetscBool set = PETSC_FALSE;
+  PetscOptionsGetString(nullptr, nullptr, name, value, sizeof value, &set);
+  return set ? value : "";
+}
+
+/// The rows of an earlier steps.csv up to `last_step`, read back as StepResults
+/// (every column is printed with fewer digits than a double holds, so writing
+/// them again gives the same text). Empty when there is no such file.
+std::vector<StepResult> read_steps_csv(const std::string& path, long last_step) {
+  std::vector<StepResult> rows;
+  std::FILE* f = std::fopen(path.c_str(), "r");
+  if (!f) return rows;
+  char line[4096];
+  if (!std::fgets(line, sizeof line, f)) line[0] = 0;  // the header
+  while (std::fgets(line, sizeof line, f)) {
+    StepResult r;
+    double v[17];
+    char control[32] = "";
+    int n = std::sscanf(line, "%ld,%d,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%ld,%ld,%d,%d,%d,%lf,%31s",
+                        &r.step, &r.segment, &v[0], &v[1], &v[2], &v[3], &v[4], &v[5], &v[6], &v[7], &v[8], &v[9],
+                        &v[10], &v[11], &r.E_load, &r.S_load, &r.w_ext, &r.w_stored, &r.dissipated, &r.n_damaged,
+                        &r.n_broken, &r.snes_its, &r.ksp_its, &r.cuts, &r.increment, control);
+    if (n != 26 || r.step > last_step) break;
+    for (int i = 0; i < 6; ++i) r.E[i] = v[i], r.S[i] = v[6 + i];
+    r.dissipation_control = std::string(control) == "dissipation";
+    rows.push_back(r);
+  }
+  std::fclose(f);
+  return rows;
+}
+
+/// Thrown from on_step to end the run after the step that -linkfem_stop_after_step names.
+struct StopRequested {};
+
 class QuasiStaticRunner : public AnalysisRunner {
  public:
-  QuasiStaticRunner(QuasiStaticSettings s, std::vector<LoadSegment> segs, long vtk_every)
-      : settings_(s), segments_(std::move(segs)), vtk_every_(vtk_every) {}
+  QuasiStaticRunner(QuasiStaticSettings s, std::vector<LoadSegment> segs, long vtk_every, long checkpoint_every)
+      : settings_(s), segments_(std::move(segs)), vtk_every_(vtk_every), checkpoint_every_(checkpoint_every) {}
 
   int run(RunContext& ctx) override {
     settings_.stabilization = stabilization_from_options();
     QuasiStaticSolver solver(ctx.model, settings_);
     const std::filesystem::path out(ctx.output_dir);
+    // Restart (linkfem DECK --restart FILE.h5): the state of the checkpointed
+    // step, read before this run writes its own checkpoint.
+    const std::string restart = string_option("-linkfem_restart");
+    long resume_step = 0;
+    if (!restart.empty()) {
+      const Checkpoint c = read_checkpoint(restart, ctx.model, solver);
+      if (ctx.root && c.deck_text != ctx.input.deck_text)
+        std::fprintf(stderr, "linkfem: warning: the deck differs from the one that wrote %s\n", restart.c_str());
+      resume_step = c.progress.step;
+      solver.restore(c.progress, c.xc, c.xp, c.history);
+    }
+    PetscInt stop_after = 0;
+    PetscOptionsGetInt(nullptr, nullptr, "-linkfem_stop_after_step", &stop_after, nullptr);
+    Hdf5Results h5(ctx.model, (out / "results.h5").string(), ctx.input.deck_text, ctx.input.deck_path, resume_step);
+    const std::string checkpoint = (out / "checkpoint.h5").string();
+    long last_checkpoint = resume_step;
     std::unique_ptr<StepsCsv> csv;
-    if (ctx.root) csv = std::make_unique<StepsCsv>((out / "steps.csv").string());
+    if (ctx.root) {
+      // A restart in the same folder keeps the rows up to the checkpointed step.
+      const auto before = read_steps_csv((out / "steps.csv").string(), resume_step);
+      csv = std::make_unique<StepsCsv>((out / "steps.csv").string());
+      for (const auto& r : before) csv->write(r);
+    }
     std::unique_ptr<VtkSeries> vtk;
     if (vtk_every_ >= 0) vtk = std::make_unique<VtkSeries>(ctx.model, ctx.output_dir, ctx.root);
     if (ctx.root) {
       std::printf("quasistatic: %ld particles, %ld links, %zu load segment(s), %s\n", long(ctx.model.stats.n_particles),
                   long(ctx.model.stats.n_links), segments_.size(), solver.solver_description().c_str());
+      if (resume_step > 0) std::printf("restart: continuing after step %ld of %s\n", resume_step, restart.c_str());
       std::printf("%6s %3s %14s %14s %4s %4s %8s %3s %s\n", "step", "seg", "E_load", "S_load", "its", "kits",
                   "damaged", "cut", "ctl");
       std::fflush(stdout);
@@ -85,9 +149,22 @@ class QuasiStaticRunner : public AnalysisRunner {
         vtk->write(solver, r);
         last_vtk = r.step;
       }
+      h5.write_step(solver, r);
+      if (checkpoint_every_ > 0 && r.step % checkpoint_every_ == 0) {
+        write_checkpoint(checkpoint, solver, ctx.input.deck_text);
+        last_checkpoint = r.step;
+      }
+      if (stop_after > 0 && r.step == stop_after) throw StopRequested{};
     };
     std::string message;
-    const QuasiStaticOutcome outcome = solver.run(segments_, on_step, &message);
+    QuasiStaticOutcome outcome = QuasiStaticOutcome::Completed;
+    try {
+      outcome = solver.run(segments_, on_step, &message);
+    } catch (const StopRequested&) {
+      outcome = QuasiStaticOutcome::Stopped;
+      message = "after step " + std::to_string(stop_after) + " as asked (-linkfem_stop_after_step)";
+    }
+    if (checkpoint_every_ > 0 && last.step > last_checkpoint) write_checkpoint(checkpoint, solver, ctx.input.deck_text);
     if (vtk && last.step > 0 && last_vtk != last.step) vtk->write(solver, last);
     if (vtk) vtk->finish();
     if (ctx.root) {
@@ -107,6 +184,7 @@ class QuasiStaticRunner : public AnalysisRunner {
   QuasiStaticSettings settings_;
   std::vector<LoadSegment> segments_;
   long vtk_every_;
+  long checkpoint_every_;
 };
 
 std::unique_ptr<AnalysisRunner> prepare(const ModelInput& in) {
@@ -122,7 +200,7 @@ std::unique_ptr<AnalysisRunner> prepare(const ModelInput& in) {
   s.stop_ratio = p.real("stop_ratio");
   s.dissipation_after_peak = p.string("control") == "auto";
   auto segs = parse_load_records(in.analysis_records, p.record_loc());
-  return std::make_unique<QuasiStaticRunner>(s, std::move(segs), p.integer("vtk_every"));
+  return std::make_unique<QuasiStaticRunner>(s, std::move(segs), p.integer("vtk_every"), p.integer("checkpoint_every"));
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// `linkfem DECK [-o OUTDIR] [--plugin LIB]... [--max-input-mb N] [PETSc options]`
+// `linkfem DECK [-o OUTDIR] [--plugin LIB]... [--max-input-mb N] [--restart FILE.h5] [PETSc options]`
 #include <petscsys.h>
 
 #include <cstdio>
@@ -24,6 +24,7 @@ struct CommandLine {
   std::string output_dir;  // overrides the deck's Output dir
   size_t max_input_bytes = size_t(256) << 20;
   std::vector<std::string> plugins;  // --plugin, loaded before the deck's own Plugin records
+  std::string restart;               // --restart: a quasistatic checkpoint to continue from
 };
 
 /// Our own options; everything else is left to PETSc's options database.
@@ -39,6 +40,8 @@ CommandLine parse_command_line(int argc, char** argv) {
       cl.output_dir = next();
     } else if (s == "--plugin") {
       cl.plugins.push_back(next());
+    } else if (s == "--restart") {
+      cl.restart = next();
     } else if (s == "--max-input-mb") {
       const std::string v = next();
       char* end = nullptr;
@@ -84,6 +87,12 @@ int run(int argc, char** argv, bool root) {
   for (const auto& p : cl.plugins) find_and_load_plugin(p, "", SourceLoc{});
   const ModelInput input = read_model_input(deck, reader);
   const AnalysisFactory* analysis = AnalysisRegistry::instance().find(input.analysis);
+  if (!cl.restart.empty()) {
+    if (input.analysis != "quasistatic")
+      throw InputError("--restart continues a quasistatic analysis; this deck runs '" + input.analysis + "'");
+    // The analysis reads it from the options database (like every -linkfem_ option).
+    PetscOptionsSetValue(nullptr, "-linkfem_restart", cl.restart.c_str());
+  }
   auto runner = analysis->prepare(input);  // validates the analysis' own records
   const double t_read = MPI_Wtime();
 
@@ -105,7 +114,8 @@ int run(int argc, char** argv, bool root) {
 }  // namespace
 
 int run_deck_command(int argc, char** argv) {
-  static const char help[] = "linkfem DECK [-o OUTDIR] [--plugin LIB] [--max-input-mb N] [PETSc options]\n";
+  static const char help[] =
+      "linkfem DECK [-o OUTDIR] [--plugin LIB] [--max-input-mb N] [--restart FILE.h5] [PETSc options]\n";
   if (PetscInitialize(&argc, &argv, nullptr, help) != 0) return 3;
   int rank = 0;
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank);

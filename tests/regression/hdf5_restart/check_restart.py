@@ -1,0 +1,136 @@
+"""Checkpoint/restart and the HDF5 results file of the quasi-static analysis,
+on the tension deck of qs_tension (N = 100, LinkDamagePlastic) with coarser
+steps (50) and a stop at 50% of the peak, so that the run goes past the peak
+under dissipation control and the test stays short.
+  1. results.h5 of the full run: /macro/E, /macro/S equal the steps.csv columns
+     (printed with 13 digits: 1e-11 relative), the last step's link history
+     against an independent count of damaged links (omega > 0) from steps.csv,
+     the model tables (particle indices a permutation, link global ids a
+     permutation, lengths = |x_j + shift*cell - x_i| recomputed from /nodes/x);
+  2. a run stopped after step K (-linkfem_stop_after_step K, after the peak)
+     continued with --restart OUTDIR/checkpoint.h5 gives every steps.csv row of
+     the uninterrupted run, to 1e-10 relative;
+  3. the same after a real kill (SIGKILL while running) at whatever step it had
+     reached: the checkpoint left behind is readable and the restart again
+     reproduces the full run.
+usage: check_restart.py LINKFEM DATA_DIR OUT_DIR"""
+import csv
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+import h5py
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "qs_common"))
+from qs_tools import check, run, write_deck  # noqa: E402
+
+exe, data, out = sys.argv[1:4]
+packing = os.path.join(data, "yade_N100_s1.txt")
+deck = os.path.join(out, "tension.in")
+write_deck(deck, f"""Analysis quasistatic stop_ratio 0.5 vtk_every -1
+Packing file "{packing}"
+Links ratio 1.05 material 1
+Material 1 LinkDamagePlastic kn 1.0 ks 0.25 eps0 1e-4 epsf 5e-4 c0 1e-2
+Load uniaxial direction 1 0 0 strain 2e-3 steps 50
+Output dir "{out}/full"
+""")
+
+
+def rows(path):
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def same_rows(a, b, tol=1e-10):
+    """Largest relative difference over the numeric columns (inf when the row counts differ)."""
+    if len(a) != len(b):
+        return float("inf"), f"{len(a)} rows vs {len(b)}"
+    worst, where = 0.0, ""
+    for ra, rb in zip(a, b):
+        for k in ra:
+            if k in ("control", "snes_its", "ksp_its", "cuts"):
+                if ra[k] != rb[k] and k == "control":
+                    return float("inf"), f"step {ra['step']}: control {ra[k]} vs {rb[k]}"
+                continue
+            x, y = float(ra[k]), float(rb[k])
+            d = abs(x - y) / max(abs(x), abs(y), 1e-300) if x != y else 0.0
+            # columns that pass through zero: compare to the column's scale
+            if d > tol and abs(x - y) < tol * 1e-3:
+                d = 0.0
+            if d > worst:
+                worst, where = d, f"step {ra['step']} {k}: {x} vs {y}"
+    return worst, where
+
+
+for d in ("full", "stop", "kill"):
+    shutil.rmtree(os.path.join(out, d), ignore_errors=True)
+t0 = time.time()
+run([exe, deck])
+full = rows(os.path.join(out, "full", "steps.csv"))
+n = len(full)
+ok = check("full run", n > 20, f"{n} steps in {time.time() - t0:.1f} s")
+
+# 1. The results file.
+with h5py.File(os.path.join(out, "full", "results.h5"), "r") as f:
+    last = int(f.attrs["last_step"])
+    ok &= check("last_step", last == n, f"{last} (steps.csv: {n})")
+    E = np.array([[float(r[f"E_{c}"]) for c in ("xx", "yy", "zz", "yz", "zx", "xy")] for r in full])
+    S = np.array([[float(r[f"S_{c}"]) for c in ("xx", "yy", "zz", "yz", "zx", "xy")] for r in full])
+    dE = np.abs(f["macro/E"][:] - E).max() / np.abs(E).max()
+    dS = np.abs(f["macro/S"][:] - S).max() / np.abs(S).max()
+    ok &= check("macro E, S = steps.csv", dE < 1e-11 and dS < 1e-11, f"max rel {dE:.1e}, {dS:.1e}")
+    names = f["links"].attrs["history_names_1"].decode().split(",")
+    h = f[f"steps/{n:06d}/history"][:]
+    nd = int((h[:, names.index("omega")] > 0).sum())
+    ok &= check("damaged links from history", nd == int(full[-1]["n_damaged"]), f"{nd} vs {full[-1]['n_damaged']}")
+    pi, gid = f["nodes/particle_index"][:], f["links/global_id"][:]
+    ok &= check("particle_index unique", len(set(pi)) == len(pi), f"{len(pi)} nodes")
+    ok &= check("global_id a permutation", sorted(gid) == list(range(len(gid))), f"{len(gid)} links")
+    x = f["nodes/x"][:]
+    row = {p: i for i, p in enumerate(pi)}
+    cell = f.attrs["cell"]
+    ends, shift = f["links/particles"][:], f["links/shift"][:]
+    L = np.linalg.norm(x[[row[p] for p in ends[:, 1]]] + shift * cell - x[[row[p] for p in ends[:, 0]]], axis=1)
+    dL = np.abs(L - f["links/length"][:]).max()
+    ok &= check("link lengths from nodes and shifts", dL < 1e-12 * cell.max(), f"max |dL| = {dL:.1e}")
+    u = f[f"steps/{n:06d}/u"][:]
+    ok &= check("u shape", u.shape == (len(pi), 6), str(u.shape))
+    ok &= check("deck text", f.attrs["deck_text"].decode() == open(deck).read(), "provenance")
+
+# 2. Stop after step K (past the peak), restart in the same folder.
+peak = int(np.argmax([float(r["S_load"]) for r in full])) + 1
+K = min(peak + 3, n - 2)
+stop = os.path.join(out, "stop")
+run([exe, deck, "-o", stop, "-linkfem_stop_after_step", str(K)])
+part = rows(os.path.join(stop, "steps.csv"))
+ok &= check("stopped", len(part) == K, f"{len(part)} steps, asked {K} (peak at step {peak})")
+run([exe, deck, "-o", stop, "--restart", os.path.join(stop, "checkpoint.h5")])
+worst, where = same_rows(rows(os.path.join(stop, "steps.csv")), full)
+ok &= check("restart after step K = full run", worst <= 1e-10, f"max rel diff {worst:.1e} {where}")
+with h5py.File(os.path.join(stop, "results.h5"), "r") as f:
+    dS = np.abs(f["macro/S"][:] - S).max() / np.abs(S).max() if f["macro/S"].shape == S.shape else float("inf")
+    ok &= check("results.h5 of the restarted run", int(f.attrs["last_step"]) == n and dS < 1e-10, f"rel {dS:.1e}")
+
+# 3. A real kill, then restart.
+kill = os.path.join(out, "kill")
+os.makedirs(kill, exist_ok=True)
+p = subprocess.Popen([exe, deck, "-o", kill], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+for line in p.stdout:  # the step table: kill once a few steps past the first ones are done
+    w = line.split()
+    if len(w) > 3 and w[0].isdigit() and int(w[0]) >= n // 2:
+        p.send_signal(signal.SIGKILL)
+        break
+p.wait()
+p.stdout.close()
+ok &= check("killed", p.returncode == -signal.SIGKILL, f"return code {p.returncode}")
+with h5py.File(os.path.join(kill, "checkpoint.h5"), "r") as f:
+    k = int(f["progress"].attrs["step"][0])
+ok &= check("checkpoint readable after the kill", 0 < k < n, f"step {k}")
+run([exe, deck, "-o", kill, "--restart", os.path.join(kill, "checkpoint.h5")])
+worst, where = same_rows(rows(os.path.join(kill, "steps.csv")), full)
+ok &= check("restart after the kill = full run", worst <= 1e-10, f"max rel diff {worst:.1e} {where}")
+sys.exit(0 if ok else 1)
