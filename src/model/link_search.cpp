@@ -37,8 +37,15 @@ std::vector<LinkEdge> find_links_whole_packing(const Packing& p, double ratio) {
   // fewer than 3 cells along a side, different offsets reach the same cell
   // through different images (shifts), which is exactly the set of images in
   // range, each once.
+  // At most ~2 cells per particle: a huge, sparse cell must not allocate a huge list.
   Eigen::Vector3i nc;
-  for (int d = 0; d < 3; ++d) nc[d] = std::max(1, static_cast<int>(std::floor(p.cell[d] / cutoff)));
+  double side = cutoff;
+  for (;;) {
+    for (int d = 0; d < 3; ++d)
+      nc[d] = static_cast<int>(std::clamp(std::floor(p.cell[d] / side), 1.0, 1e6));
+    if (double(nc.x()) * nc.y() * nc.z() <= std::max(27.0, 2.0 * double(n))) break;
+    side *= 1.25;
+  }
   const Index ncell = Index(nc.x()) * nc.y() * nc.z();
   std::vector<Index> head(ncell + 1, 0), order(n);
   std::vector<Eigen::Vector3i> cell_of(n);

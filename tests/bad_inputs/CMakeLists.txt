@@ -142,4 +142,3 @@ linkfem_bad_input(pk_binary "packings/binary.txt:3:1: file does not look like a 
 # std::bad_alloc) instead of reporting that there are no links. Enable when the
 # cell list is bounded by the number of particles.
 linkfem_bad_input(huge_cell "decks/huge_cell.in:7:1: the packing has no load-carrying links")
-set_tests_properties(bad_input.huge_cell PROPERTIES DISABLED TRUE)
