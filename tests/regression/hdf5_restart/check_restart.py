@@ -7,12 +7,11 @@ under dissipation control and the test stays short.
      against an independent count of damaged links (omega > 0) from steps.csv,
      the model tables (particle indices a permutation, link global ids a
      permutation, lengths = |x_j + shift*cell - x_i| recomputed from /nodes/x);
-  2. a run stopped after step K (-linkfem_stop_after_step K, after the peak)
-     continued with --restart OUTDIR/checkpoint.h5 gives every steps.csv row of
-     the uninterrupted run, to 1e-10 relative;
-  3. the same after a real kill (SIGKILL while running) at whatever step it had
-     reached: the checkpoint left behind is readable and the restart again
-     reproduces the full run.
+  2. a run stopped after step K (-linkfem_stop_after_step K, after the peak),
+     continued with --restart OUTDIR/checkpoint.h5, that run killed (SIGKILL)
+     half-way through the rest, and restarted again from the checkpoint left
+     behind: steps.csv holds every row of the uninterrupted run, to 1e-10
+     relative (in practice identical), and results.h5 all its steps.
 usage: check_restart.py LINKFEM DATA_DIR OUT_DIR"""
 import csv
 import os
@@ -66,7 +65,7 @@ def same_rows(a, b, tol=1e-10):
     return worst, where
 
 
-for d in ("full", "stop", "kill"):
+for d in ("full", "stop"):
     shutil.rmtree(os.path.join(out, d), ignore_errors=True)
 t0 = time.time()
 run([exe, deck])
@@ -101,36 +100,36 @@ with h5py.File(os.path.join(out, "full", "results.h5"), "r") as f:
     ok &= check("u shape", u.shape == (len(pi), 6), str(u.shape))
     ok &= check("deck text", f.attrs["deck_text"].decode() == open(deck).read(), "provenance")
 
-# 2. Stop after step K (past the peak), restart in the same folder.
+# 2. Stop after step K (past the peak), restart in the same folder; kill that
+# restarted run while it runs (SIGKILL, at whatever point of a step it is) and
+# restart again from the checkpoint it left behind.
 peak = int(np.argmax([float(r["S_load"]) for r in full])) + 1
-K = min(peak + 3, n - 2)
+K = min(peak + 3, n - 4)
 stop = os.path.join(out, "stop")
 run([exe, deck, "-o", stop, "-linkfem_stop_after_step", str(K)])
 part = rows(os.path.join(stop, "steps.csv"))
 ok &= check("stopped", len(part) == K, f"{len(part)} steps, asked {K} (peak at step {peak})")
-run([exe, deck, "-o", stop, "--restart", os.path.join(stop, "checkpoint.h5")])
-worst, where = same_rows(rows(os.path.join(stop, "steps.csv")), full)
-ok &= check("restart after step K = full run", worst <= 1e-10, f"max rel diff {worst:.1e} {where}")
-with h5py.File(os.path.join(stop, "results.h5"), "r") as f:
-    dS = np.abs(f["macro/S"][:] - S).max() / np.abs(S).max() if f["macro/S"].shape == S.shape else float("inf")
-    ok &= check("results.h5 of the restarted run", int(f.attrs["last_step"]) == n and dS < 1e-10, f"rel {dS:.1e}")
-
-# 3. A real kill, then restart.
-kill = os.path.join(out, "kill")
-os.makedirs(kill, exist_ok=True)
-p = subprocess.Popen([exe, deck, "-o", kill], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-for line in p.stdout:  # the step table: kill once a few steps past the first ones are done
+worst, where = same_rows(part, full[:K])
+ok &= check("steps before the stop = full run", worst == 0, f"max rel diff {worst:.1e} {where}")
+checkpoint = os.path.join(stop, "checkpoint.h5")
+K2 = (K + n) // 2
+p = subprocess.Popen([exe, deck, "-o", stop, "--restart", checkpoint], stdout=subprocess.PIPE,
+                     stderr=subprocess.STDOUT, text=True)
+for line in p.stdout:  # the step table: kill once step K2 is printed (its checkpoint may be half written)
     w = line.split()
-    if len(w) > 3 and w[0].isdigit() and int(w[0]) >= n // 2:
+    if len(w) > 3 and w[0].isdigit() and int(w[0]) >= K2:
         p.send_signal(signal.SIGKILL)
         break
 p.wait()
 p.stdout.close()
 ok &= check("killed", p.returncode == -signal.SIGKILL, f"return code {p.returncode}")
-with h5py.File(os.path.join(kill, "checkpoint.h5"), "r") as f:
+with h5py.File(checkpoint, "r") as f:
     k = int(f["progress"].attrs["step"][0])
-ok &= check("checkpoint readable after the kill", 0 < k < n, f"step {k}")
-run([exe, deck, "-o", kill, "--restart", os.path.join(kill, "checkpoint.h5")])
-worst, where = same_rows(rows(os.path.join(kill, "steps.csv")), full)
-ok &= check("restart after the kill = full run", worst <= 1e-10, f"max rel diff {worst:.1e} {where}")
+ok &= check("checkpoint readable after the kill", K < k <= K2, f"step {k} (killed at step {K2})")
+run([exe, deck, "-o", stop, "--restart", checkpoint])
+worst, where = same_rows(rows(os.path.join(stop, "steps.csv")), full)
+ok &= check("stop, restart, kill, restart = full run", worst <= 1e-10, f"max rel diff {worst:.1e} {where}")
+with h5py.File(os.path.join(stop, "results.h5"), "r") as f:
+    dS = np.abs(f["macro/S"][:] - S).max() / np.abs(S).max() if f["macro/S"].shape == S.shape else float("inf")
+    ok &= check("results.h5 of the restarted runs", int(f.attrs["last_step"]) == n and dS < 1e-11, f"rel {dS:.1e}")
 sys.exit(0 if ok else 1)
