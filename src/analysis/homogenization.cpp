@@ -25,6 +25,40 @@ double global_value(const Model& m, Vec v, PetscInt row) {
   return val;
 }
 
+/// The displacement gradient of unit Voigt strain k in the convention of (7):
+/// H = [[Ex, Exy, 0], [0, Ey, Eyz], [Ezx, 0, Ez]].
+Mat3 unit_gradient(int k) {
+  static const int row[6] = {0, 1, 2, 1, 2, 0}, col[6] = {0, 1, 2, 2, 0, 1};
+  Mat3 H = Mat3::Zero();
+  H(row[k], col[k]) = 1.0;
+  return H;
+}
+
+void affine_guess(const Model& m, int k, Vec x) {
+  const Mat3 H = unit_gradient(k);
+  const Mat3 W = 0.5 * (H - H.transpose());
+  const Vec3 omega(W(2, 1), W(0, 2), W(1, 0));
+  const Vec3 x0 = m.node_x[m.pinned_node];
+  PetscInt lo, hi;
+  LF_PETSC(VecGetOwnershipRange(x, &lo, &hi));
+  PetscScalar* a;
+  LF_PETSC(VecGetArray(x, &a));
+  for (PetscInt i = lo; i < hi; ++i) a[i - lo] = 0;
+  for (Index n = lo / kDofsPerNode; n < hi / kDofsPerNode; ++n) {
+    PetscScalar* b = a + (kDofsPerNode * n - lo);
+    if (n == m.control_node) {
+      b[k] = 1.0;
+      continue;
+    }
+    const Vec3 u = H * (m.node_x[n] - x0);
+    for (int d = 0; d < 3; ++d) {
+      b[d] = u[d];
+      b[3 + d] = omega[d];
+    }
+  }
+  LF_PETSC(VecRestoreArray(x, &a));
+}
+
 }  // namespace
 
 HomogenizationResult homogenize(const Model& model, const std::function<void(const std::string&)>& progress) {
@@ -73,10 +107,16 @@ HomogenizationResult homogenize(const Model& model, const std::function<void(con
     res.analytic = analytic_estimate(D0(0, 0), D0(1, 1), sal / model.volume);
   }
 
+  // All six strains are prescribed: the solve needs only the particle block.
+  // Assembled without the control couplings, it has no dense row, and after the
+  // constraints it equals the constrained full K entry by entry.
+  PetscMat Kp = asm_.create_matrix(Coupling::ParticlesOnly);
+  asm_.assemble(u, nullptr, Kp, TangentKind::Elastic, Coupling::ParticlesOnly);
   const Constraints cons = make_constraints(model, {0, 1, 2, 3, 4, 5}, K);
-  PetscMat Kc = constrained_copy(K, cons);
+  PetscMat Kc = constrained_copy(Kp, cons);
   PetscMat P = stabilised_copy(model, K, Kc, cons, stabilization_from_options());
   PetscKSP ksp = make_linear_solver(model, Kc, P, &res.solver);
+  LF_PETSC(KSPSetInitialGuessNonzero(ksp, PETSC_TRUE));
   LF_PETSC(KSPSetUp(ksp));
   lap("solver_setup");
   report("assembled and set up " + res.solver);
@@ -103,6 +143,10 @@ HomogenizationResult homogenize(const Model& model, const std::function<void(con
       LF_PETSC(VecRestoreArrayRead(xp, &pp));
       LF_PETSC(VecRestoreArray(b, &bb));
     }
+    // Start from the affine field u = H (x − x_pinned), φ = axial vector of the
+    // skew part of H: it satisfies the constraints and (7), and leaves only the
+    // fluctuations to the Krylov solver.
+    affine_guess(model, k, x);
     LF_PETSC(KSPSolve(ksp, b, x));
     KSPConvergedReason reason;
     LF_PETSC(KSPGetConvergedReason(ksp, &reason));

@@ -42,7 +42,13 @@ PetscVec Assembler::create_vector() const {
   return v;
 }
 
-PetscMat Assembler::create_matrix() const {
+/// Number of leading element nodes whose blocks go into a matrix of this coupling
+/// (the control node, when present, is always the last element node).
+static int matrix_nodes(const LinkElement& e, Coupling coupling) {
+  return coupling == Coupling::Full ? e.num_nodes() : std::min(e.num_nodes(), 2);
+}
+
+PetscMat Assembler::create_matrix(Coupling coupling) const {
   const PetscInt n_local = kDofsPerNode * (model_.owned_end() - model_.owned_begin());
   const PetscInt n_global = kDofsPerNode * model_.n_nodes();
   auto make = [&](PetscMat& m) {
@@ -63,7 +69,7 @@ PetscMat Assembler::create_matrix() const {
   for (const auto& l : model_.links) {
     const auto nodes = l.element->nodes();
     const PetscInt idx[3] = {PetscInt(nodes[0]), PetscInt(nodes[1]), PetscInt(nodes[2])};
-    const int nn = l.element->num_nodes();
+    const int nn = matrix_nodes(*l.element, coupling);
     LF_PETSC(MatSetValuesBlocked(pre, nn, idx, nn, idx, zeros.data(), INSERT_VALUES));
   }
   LF_PETSC(MatAssemblyBegin(pre, MAT_FINAL_ASSEMBLY));
@@ -111,7 +117,7 @@ void Assembler::for_each_link(Vec u, const std::function<void(const LinkState&)>
   local_ = nullptr;
 }
 
-bool Assembler::assemble(Vec u, Vec f_int, Mat K, TangentKind kind) {
+bool Assembler::assemble(Vec u, Vec f_int, Mat K, TangentKind kind, Coupling coupling) {
   gather(u);
   Vec lf;
   LF_PETSC(VecGhostGetLocalForm(ghosted_, &lf));
@@ -136,7 +142,14 @@ bool Assembler::assemble(Vec u, Vec f_int, Mat K, TangentKind kind) {
     }
     if (K) {
       const ElemMat ke = l.element->stiffness(D);
-      LF_PETSC(MatSetValuesBlocked(K, nn, idx, nn, idx, ke.data(), ADD_VALUES));
+      const int nm = matrix_nodes(*l.element, coupling);
+      if (nm == nn) {
+        LF_PETSC(MatSetValuesBlocked(K, nn, idx, nn, idx, ke.data(), ADD_VALUES));
+      } else {  // the leading particle block, row-major
+        const int m = kDofsPerNode * nm;
+        const ElemMat kp = ke.topLeftCorner(m, m);
+        LF_PETSC(MatSetValuesBlocked(K, nm, idx, nm, idx, kp.data(), ADD_VALUES));
+      }
     }
   }
   LF_PETSC(VecRestoreArrayRead(lf, &local_));

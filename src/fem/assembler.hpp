@@ -20,6 +20,12 @@ struct LinkState {
   Vec3 stress;   ///< σ, local frame
 };
 
+/// Which node couplings a matrix holds. ParticlesOnly leaves out the blocks that
+/// couple particles to the control node (the macro strains): the right matrix
+/// to precondition with when all six strains are prescribed, and free of the
+/// dense row and column that would make AMG coarse grids dense.
+enum class Coupling { Full, ParticlesOnly };
+
 class Assembler {
  public:
   Assembler(const Model& model, HistoryStore& history);
@@ -28,12 +34,12 @@ class Assembler {
   /// A global vector with the DOF layout (6 per node, rank-contiguous).
   PetscVec create_vector() const;
   /// The tangent matrix, preallocated exactly; type AIJ unless -mat_type says otherwise.
-  PetscMat create_matrix() const;
+  PetscMat create_matrix(Coupling coupling = Coupling::Full) const;
 
   /// f_int(u) and/or K(u) (either may be null). Material evaluations read the
   /// committed history and write the trial one. Returns false if a material
   /// reported an inadmissible state (on any rank).
-  bool assemble(Vec u, Vec f_int, Mat K, TangentKind kind);
+  bool assemble(Vec u, Vec f_int, Mat K, TangentKind kind, Coupling coupling = Coupling::Full);
 
   /// Visit this rank's links at solution u (trial history is written as in assemble()).
   void for_each_link(Vec u, const std::function<void(const LinkState&)>& visit);
