@@ -11,7 +11,11 @@ under dissipation control and the test stays short.
      continued with --restart OUTDIR/checkpoint.h5, that run killed (SIGKILL)
      half-way through the rest, and restarted again from the checkpoint left
      behind: steps.csv holds every row of the uninterrupted run, to 1e-10
-     relative (in practice identical), and results.h5 all its steps.
+     relative (in practice identical), and results.h5 all its steps;
+  3. scripts/h5_to_vtk.py: the VTK files it makes from results.h5 hold the
+     arrays of the VTK files the run wrote itself at its last step
+     (displacement, rotation, omega, kappa, the link end points), to the 9
+     digits that the run's VTK files print.
 usage: check_restart.py LINKFEM DATA_DIR OUT_DIR"""
 import csv
 import os
@@ -30,7 +34,7 @@ from qs_tools import check, run, write_deck  # noqa: E402
 exe, data, out = sys.argv[1:4]
 packing = os.path.join(data, "yade_N100_s1.txt")
 deck = os.path.join(out, "tension.in")
-write_deck(deck, f"""Analysis quasistatic stop_ratio 0.5 vtk_every -1
+write_deck(deck, f"""Analysis quasistatic stop_ratio 0.5
 Packing file "{packing}"
 Links ratio 1.05 material 1
 Material 1 LinkDamagePlastic kn 1.0 ks 0.25 eps0 1e-4 epsf 5e-4 c0 1e-2
@@ -132,4 +136,24 @@ ok &= check("stop, restart, kill, restart = full run", worst <= 1e-10, f"max rel
 with h5py.File(os.path.join(stop, "results.h5"), "r") as f:
     dS = np.abs(f["macro/S"][:] - S).max() / np.abs(S).max() if f["macro/S"].shape == S.shape else float("inf")
     ok &= check("results.h5 of the restarted runs", int(f.attrs["last_step"]) == n and dS < 1e-11, f"rel {dS:.1e}")
+
+# 3. VTK from the results file against the run's own VTK output.
+import xml.etree.ElementTree as ET  # noqa: E402
+
+subprocess.run([sys.executable, os.path.join(os.path.dirname(__file__), "..", "..", "..", "scripts", "h5_to_vtk.py"),
+                os.path.join(out, "full", "results.h5"), str(n)], check=True)
+
+
+def arrays(path):
+    root = ET.parse(path).getroot()
+    return {a.get("Name"): np.array(a.text.split(), dtype=float) for a in root.iter("DataArray") if a.text}
+
+
+for kind, names in (("particles", ("displacement", "rotation")), ("links", ("omega", "kappa", "position"))):
+    mine = arrays(os.path.join(out, "full", "vtk_h5", f"{kind}_{n:06d}.vtu"))
+    theirs = arrays(os.path.join(out, "full", "vtk", f"{kind}_{n:06d}.vtu"))
+    for name in names:
+        a, b = mine[name], theirs[name]
+        err = np.abs(a - b).max() / max(np.abs(b).max(), 1e-300) if a.shape == b.shape else float("inf")
+        ok &= check(f"h5_to_vtk {kind} {name}", err < 1e-8, f"max diff / max = {err:.1e}")
 sys.exit(0 if ok else 1)
