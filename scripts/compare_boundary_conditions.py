@@ -36,7 +36,7 @@ def run_case(exe, n, seed, ratio, kn, ks, layer, work):
     pack = os.path.join(work, f"pack_N{n}_s{seed}.txt")
     if not os.path.exists(pack):
         subprocess.run([exe, "pack", "--n", str(n), "--seed", str(seed), "--out", pack], check=True,
-                       stdout=subprocess.DEVNULL)
+                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     deck = os.path.join(work, f"bc_N{n}_s{seed}.in")
     out = os.path.join(work, f"out_N{n}_s{seed}")
     with open(deck, "w") as f:
