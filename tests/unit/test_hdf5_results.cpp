@@ -248,3 +248,30 @@ TEST(Hdf5Checkpoint, RefusesAFileThatIsNotACheckpoint) {
 
 }  // namespace
 }  // namespace linkfem
+
+namespace linkfem {
+namespace {
+
+TEST(Hdf5Results, KeepsADeckTextLongerThanACompactAttribute) {
+  // Decks with Particle records run to megabytes; HDF5's compact attributes stop at 64 KiB.
+  const ModelInput in = input();
+  Model m = build_model(in, PETSC_COMM_WORLD);
+  const fs::path dir = temp_dir("long_deck");
+  std::string text;
+  for (int i = 0; text.size() < 300000; ++i) text += "# line " + std::to_string(i) + "\n";
+  { Hdf5Results r(m, (dir / "results.h5").string(), text, "test.in"); }
+  const hid_t f = H5Fopen((dir / "results.h5").string().c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  const hid_t a = H5Aopen(f, "deck_text", H5P_DEFAULT);
+  ASSERT_GE(a, 0);
+  const hid_t t = H5Aget_type(a);
+  std::string back(H5Tget_size(t), '\0');
+  H5Aread(a, t, back.data());
+  H5Tclose(t);
+  H5Aclose(a);
+  H5Fclose(f);
+  EXPECT_EQ(back, text);
+}
+
+}  // namespace
+}  // namespace linkfem
