@@ -51,16 +51,20 @@ hid_t open_file(const std::string& path, MPI_Comm comm, unsigned mode) {
   return f;
 }
 
-/// Collective: a rows × cols dataset (1-D when cols == 0); this rank writes rows
-/// [row0, row0 + nrows) from `data` (row-major).
+/// `cols` of a 1-D dataset (a 2-D one may have 0 columns: links without history).
+constexpr hsize_t kOneD = ~hsize_t(0);
+
+/// Collective: a rows × cols dataset (1-D when cols == kOneD); this rank writes
+/// rows [row0, row0 + nrows) from `data` (row-major).
 template <class T>
 void write_rows(hid_t loc, const char* name, hsize_t rows, hsize_t cols, hsize_t row0, hsize_t nrows, const T* data) {
-  const int nd = cols == 0 ? 1 : 2;
+  const int nd = cols == kOneD ? 1 : 2;
+  if (cols == kOneD) cols = 1;
   const hsize_t dims[2] = {rows, cols}, start[2] = {row0, 0}, count[2] = {nrows, cols};
   const hid_t space = check(H5Screate_simple(nd, dims, nullptr), "dataspace");
   const hid_t dset = check(H5Dcreate2(loc, name, h5type<T>(), space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), name);
   const hid_t mem = check(H5Screate_simple(nd, count, nullptr), "dataspace");
-  if (nrows == 0) {
+  if (nrows == 0 || cols == 0) {
     H5Sselect_none(space);
     H5Sselect_none(mem);
   } else {
@@ -68,7 +72,9 @@ void write_rows(hid_t loc, const char* name, hsize_t rows, hsize_t cols, hsize_t
   }
   const hid_t dxpl = check(H5Pcreate(H5P_DATASET_XFER), "transfer list");
   H5Pset_dxpl_mpio(dxpl, H5FD_MPIO_COLLECTIVE);
-  const herr_t e = H5Dwrite(dset, h5type<T>(), mem, space, dxpl, data);
+  // An empty dataset (no links, or links without history) has nothing to write;
+  // the test is the same on all ranks, so the collective call stays matched.
+  const herr_t e = rows * cols == 0 ? 0 : H5Dwrite(dset, h5type<T>(), mem, space, dxpl, data);
   H5Pclose(dxpl);
   H5Sclose(mem);
   H5Dclose(dset);
@@ -228,9 +234,9 @@ void write_model(hid_t f, const Model& m, const std::string& deck_text, const st
   std::vector<double> x, rad(m.node_radius.begin() + long(b), m.node_radius.begin() + long(e));
   for (hsize_t n = b; n < e; ++n) x.insert(x.end(), m.node_x[n].data(), m.node_x[n].data() + 3);
   const hid_t g = make_group(f, "nodes");
-  write_rows(g, "particle_index", np, 0, b, e - b, pi.data());
+  write_rows(g, "particle_index", np, kOneD, b, e - b, pi.data());
   write_rows(g, "x", np, 3, b, e - b, x.data());
-  write_rows(g, "radius", np, 0, b, e - b, rad.data());
+  write_rows(g, "radius", np, kOneD, b, e - b, rad.data());
   H5Gclose(g);
 
   hsize_t nl = 0;
@@ -250,13 +256,13 @@ void write_model(hid_t f, const Model& m, const std::string& deck_text, const st
     length.push_back(l.element->link().length());
   }
   const hid_t lg = make_group(f, "links");
-  write_rows(lg, "global_id", nl, 0, off, ml, gid.data());
+  write_rows(lg, "global_id", nl, kOneD, off, ml, gid.data());
   write_rows(lg, "particles", nl, 2, off, ml, ends.data());
   write_rows(lg, "nodes", nl, 2, off, ml, nodes.data());
   write_rows(lg, "shift", nl, 3, off, ml, shift.data());
-  write_rows(lg, "material_id", nl, 0, off, ml, mat.data());
-  write_rows(lg, "area", nl, 0, off, ml, area.data());
-  write_rows(lg, "length", nl, 0, off, ml, length.data());
+  write_rows(lg, "material_id", nl, kOneD, off, ml, mat.data());
+  write_rows(lg, "area", nl, kOneD, off, ml, area.data());
+  write_rows(lg, "length", nl, kOneD, off, ml, length.data());
   for (const auto& [id, slot] : m.materials) {
     std::string names;
     for (const auto& n : slot.material->history_names()) names += (names.empty() ? "" : ",") + n;
@@ -432,7 +438,7 @@ void write_checkpoint(const std::string& path, QuasiStaticSolver& solver, const 
     const hsize_t bp = std::min(b, hsize_t(m.n_particle_nodes)), ep = std::min(e, hsize_t(m.n_particle_nodes));
     std::vector<std::int64_t> pi(m.node_particle.begin() + long(bp), m.node_particle.begin() + long(ep));
     const hid_t ng = make_group(f, "nodes");
-    write_rows(ng, "particle_index", hsize_t(m.n_particle_nodes), 0, bp, ep - bp, pi.data());
+    write_rows(ng, "particle_index", hsize_t(m.n_particle_nodes), kOneD, bp, ep - bp, pi.data());
     write_rows(ng, "x_committed", nn, 6, b, e - b, xc.data());
     write_rows(ng, "x_previous", nn, 6, b, e - b, xp.data());
     H5Gclose(ng);
@@ -443,7 +449,7 @@ void write_checkpoint(const std::string& path, QuasiStaticSolver& solver, const 
     for (const auto& l : m.links) gid.push_back(l.global_id);
     const std::vector<double> h = history_rows(m, solver, cols);
     const hid_t lg = make_group(f, "links");
-    write_rows(lg, "global_id", nl, 0, off, m.links.size(), gid.data());
+    write_rows(lg, "global_id", nl, kOneD, off, m.links.size(), gid.data());
     write_rows(lg, "history", nl, cols, off, m.links.size(), h.data());
     H5Gclose(lg);
   } catch (...) {

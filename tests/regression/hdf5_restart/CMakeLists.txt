@@ -6,3 +6,8 @@ add_test(NAME hdf5_restart
                  ${CMAKE_CURRENT_BINARY_DIR}/out
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(hdf5_restart PROPERTIES LABELS regression TIMEOUT 120)
+add_test(NAME hdf5_restart_refusals
+         COMMAND ${LINKFEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_refusals.py ${LINKFEM_EXE} ${LINKFEM_TEST_DATA}
+                 ${CMAKE_CURRENT_BINARY_DIR}/refusals
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(hdf5_restart_refusals PROPERTIES LABELS regression TIMEOUT 60)
