@@ -189,10 +189,10 @@ Packing generate_packing(const GeneratorOptions& opt, GeneratorReport* report) {
       // smaller overlaps (it was nearly unjammed: a slow, marginal state),
       // compress it a little and relax again; mean overlap/R ≈ 0.6 (φ − φ_J)
       // for these packings, so Δφ ≈ 0.8 target brings it to about half the target.
-      cur = run_stage(hi.phi, opt.force_tol, 0.05 * opt.overlap_target);
+      cur = run_stage(hi.phi, opt.force_tol, 0.2 * opt.overlap_target);
       for (int k = 0; k < 3 && cur.too_soft; ++k)
         cur = run_stage(cur.phi + 0.8 * opt.overlap_target, opt.force_tol,
-                        k < 2 ? 0.05 * opt.overlap_target : 0.0);
+                        k < 2 ? 0.2 * opt.overlap_target : 0.0);
       if (cur.jammed) {
         saved.back() = Kept{Saved{s.box, s.x}, cur};
         if (cur.mean_overlap <= opt.overlap_target || !cur.converged) break;
