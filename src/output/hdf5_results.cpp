@@ -25,9 +25,13 @@ hid_t check(hid_t id, const char* what) {
 template <class T>
 hid_t h5type();
 template <>
-hid_t h5type<double>() { return H5T_NATIVE_DOUBLE; }
+hid_t h5type<double>() {
+  return H5T_NATIVE_DOUBLE;
+}
 template <>
-hid_t h5type<std::int64_t>() { return H5T_NATIVE_INT64; }
+hid_t h5type<std::int64_t>() {
+  return H5T_NATIVE_INT64;
+}
 
 /// Collective create of a file with the MPI-IO driver.
 hid_t create_file(const std::string& path, MPI_Comm comm) {
@@ -57,12 +61,14 @@ constexpr hsize_t kOneD = ~hsize_t(0);
 /// Collective: a rows × cols dataset (1-D when cols == kOneD); this rank writes
 /// rows [row0, row0 + nrows) from `data` (row-major).
 template <class T>
-void write_rows(hid_t loc, const char* name, hsize_t rows, hsize_t cols, hsize_t row0, hsize_t nrows, const T* data) {
+void write_rows(hid_t loc, const char* name, hsize_t rows, hsize_t cols, hsize_t row0, hsize_t nrows,
+                const T* data) {
   const int nd = cols == kOneD ? 1 : 2;
   if (cols == kOneD) cols = 1;
   const hsize_t dims[2] = {rows, cols}, start[2] = {row0, 0}, count[2] = {nrows, cols};
   const hid_t space = check(H5Screate_simple(nd, dims, nullptr), "dataspace");
-  const hid_t dset = check(H5Dcreate2(loc, name, h5type<T>(), space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), name);
+  const hid_t dset =
+      check(H5Dcreate2(loc, name, h5type<T>(), space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), name);
   const hid_t mem = check(H5Screate_simple(nd, count, nullptr), "dataspace");
   if (nrows == 0 || cols == 0) {
     H5Sselect_none(space);
@@ -110,7 +116,9 @@ void write_attr(hid_t loc, const char* name, const T* v, hsize_t n) {
   H5Aclose(a);
   H5Sclose(space);
 }
-void write_attr(hid_t loc, const char* name, double v) { write_attr(loc, name, &v, 1); }
+void write_attr(hid_t loc, const char* name, double v) {
+  write_attr(loc, name, &v, 1);
+}
 void write_attr(hid_t loc, const char* name, long v) {
   const std::int64_t w = v;
   write_attr(loc, name, &w, 1);
@@ -199,7 +207,8 @@ std::vector<double> local_values(Vec v) {
 constexpr int kStepFields = 29;
 void pack(const StepResult& r, double* v) {
   for (int i = 0; i < 6; ++i) v[i] = r.E[i], v[6 + i] = r.S[i], v[12 + i] = r.S_frame[i];
-  const double rest[] = {r.E_load, r.S_load, r.w_ext, r.w_stored, r.dissipated, double(r.n_damaged),
+  const double rest[] = {r.E_load,           r.S_load,       r.w_ext,
+                         r.w_stored,         r.dissipated,   double(r.n_damaged),
                          double(r.n_broken), double(r.step), double(r.segment)};
   std::copy(rest, rest + 9, v + 18);
 }
@@ -216,8 +225,8 @@ struct MacroColumn {
   const char* name;
   hsize_t cols;
 };
-constexpr MacroColumn kMacro[] = {{"step", 1}, {"E", 6}, {"S", 6}, {"E_load", 1}, {"S_load", 1},
-                                  {"w_ext", 1}, {"dissipated", 1}};
+constexpr MacroColumn kMacro[] = {{"step", 1},   {"E", 6},     {"S", 6},         {"E_load", 1},
+                                  {"S_load", 1}, {"w_ext", 1}, {"dissipated", 1}};
 
 void write_model(hid_t f, const Model& m, const std::string& deck_text, const std::string& deck_path) {
   write_attr(f, "linkfem_version", std::string(LINKFEM_VERSION));
@@ -279,7 +288,8 @@ void write_model(hid_t f, const Model& m, const std::string& deck_text, const st
     const hid_t space = H5Screate_simple(2, dims, maxd);
     const hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
     H5Pset_chunk(dcpl, 2, chunk);
-    const hid_t d = check(H5Dcreate2(mg, c.name, H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), c.name);
+    const hid_t d =
+        check(H5Dcreate2(mg, c.name, H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), c.name);
     H5Dclose(d);
     H5Pclose(dcpl);
     H5Sclose(space);
@@ -435,7 +445,8 @@ void write_checkpoint(const std::string& path, QuasiStaticSolver& solver, const 
     const hsize_t b = hsize_t(m.owned_begin()), e = hsize_t(m.owned_end()), nn = hsize_t(m.n_nodes());
     const std::vector<double> xc = local_values(solver.committed_unknowns());
     const std::vector<double> xp = local_values(solver.previous_unknowns());
-    const hsize_t bp = std::min(b, hsize_t(m.n_particle_nodes)), ep = std::min(e, hsize_t(m.n_particle_nodes));
+    const hsize_t bp = std::min(b, hsize_t(m.n_particle_nodes)),
+                  ep = std::min(e, hsize_t(m.n_particle_nodes));
     std::vector<std::int64_t> pi(m.node_particle.begin() + long(bp), m.node_particle.begin() + long(ep));
     const hid_t ng = make_group(f, "nodes");
     write_rows(ng, "particle_index", hsize_t(m.n_particle_nodes), kOneD, bp, ep - bp, pi.data());
@@ -476,7 +487,8 @@ Checkpoint read_checkpoint(const std::string& path, const Model& m, QuasiStaticS
   Checkpoint c;
   try {
     if (H5Aexists(f, "format") <= 0 || read_string_attr(f, "format") != "linkfem checkpoint 1")
-      throw InputError("--restart: '" + path + "' is not a linkfem checkpoint (expected the checkpoint.h5 of a "
+      throw InputError("--restart: '" + path +
+                       "' is not a linkfem checkpoint (expected the checkpoint.h5 of a "
                        "quasistatic run)");
     c.deck_text = read_string_attr(f, "deck_text");
     const hid_t pg = H5Gopen2(f, "progress", H5P_DEFAULT);
@@ -505,9 +517,10 @@ Checkpoint read_checkpoint(const std::string& path, const Model& m, QuasiStaticS
     hsize_t total = 0;
     link_offset(m, &total);
     if (np != hsize_t(m.n_particle_nodes) || nn != np + 1 || nl != total)
-      throw InputError("--restart: '" + path + "' holds a model of " + std::to_string(np) + " particles and " +
-                       std::to_string(nl) + " links; this deck gives " + std::to_string(m.n_particle_nodes) +
-                       " particles and " + std::to_string(total) + " links");
+      throw InputError("--restart: '" + path + "' holds a model of " + std::to_string(np) +
+                       " particles and " + std::to_string(nl) + " links; this deck gives " +
+                       std::to_string(m.n_particle_nodes) + " particles and " + std::to_string(total) +
+                       " links");
     std::unordered_map<std::int64_t, size_t> row_of_particle, row_of_link;
     for (size_t i = 0; i < pi.size(); ++i) row_of_particle[pi[i]] = i;
     for (size_t i = 0; i < gid.size(); ++i) row_of_link[gid[i]] = i;
@@ -516,7 +529,8 @@ Checkpoint read_checkpoint(const std::string& path, const Model& m, QuasiStaticS
       if (n < m.n_particle_nodes) {
         const auto it = row_of_particle.find(m.node_particle[n]);
         if (it == row_of_particle.end())
-          throw InputError("--restart: particle " + std::to_string(m.node_particle[n]) + " is not in '" + path + "'");
+          throw InputError("--restart: particle " + std::to_string(m.node_particle[n]) + " is not in '" +
+                           path + "'");
         row = it->second;
       }
       c.xc.insert(c.xc.end(), xc.begin() + long(6 * row), xc.begin() + long(6 * row + 6));
@@ -525,7 +539,8 @@ Checkpoint read_checkpoint(const std::string& path, const Model& m, QuasiStaticS
     for (size_t l = 0; l < m.links.size(); ++l) {
       const auto it = row_of_link.find(m.links[l].global_id);
       if (it == row_of_link.end() || solver.history().size(l) > cols)
-        throw InputError("--restart: link " + std::to_string(m.links[l].global_id) + " does not match '" + path + "'");
+        throw InputError("--restart: link " + std::to_string(m.links[l].global_id) + " does not match '" +
+                         path + "'");
       const double* h = hist.data() + it->second * cols;
       c.history.insert(c.history.end(), h, h + solver.history().size(l));
     }

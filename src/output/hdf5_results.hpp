@@ -46,9 +46,9 @@ void write_checkpoint(const std::string& path, QuasiStaticSolver& solver, const 
 /// The restart state for this rank, in the solver's layout (see QuasiStaticSolver::restore).
 struct Checkpoint {
   QuasiStaticProgress progress;
-  std::vector<double> xc, xp;    ///< this rank's rows of the unknowns (6 per owned node)
-  std::vector<double> history;   ///< committed history of this rank's links
-  std::string deck_text;         ///< of the run that wrote it
+  std::vector<double> xc, xp;   ///< this rank's rows of the unknowns (6 per owned node)
+  std::vector<double> history;  ///< committed history of this rank's links
+  std::string deck_text;        ///< of the run that wrote it
 };
 
 /// Collective: read a checkpoint written by write_checkpoint for `model` (nodes

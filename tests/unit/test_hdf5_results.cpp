@@ -99,14 +99,17 @@ TEST(Hdf5Results, FileHoldsTheSolverState) {
   std::vector<double> u3, h3;
   {
     Hdf5Results h5(m, path, kDeck, "test.in");
-    solver.run(segments(), [&](const StepResult& r) {
-      h5.write_step(solver, r);
-      steps.push_back(r);
-      if (r.step == 3) {
-        u3 = local(solver.displacement());
-        h3 = solver.history().committed_data();
-      }
-    }, nullptr);
+    solver.run(
+        segments(),
+        [&](const StepResult& r) {
+          h5.write_step(solver, r);
+          steps.push_back(r);
+          if (r.step == 3) {
+            u3 = local(solver.displacement());
+            h3 = solver.history().committed_data();
+          }
+        },
+        nullptr);
   }
   ASSERT_EQ(steps.size(), 4u);
   ASSERT_GT(steps.back().n_damaged, 0);  // the history columns are not all zero
@@ -123,7 +126,8 @@ TEST(Hdf5Results, FileHoldsTheSolverState) {
   ASSERT_EQ(h3.size(), 4 * m.links.size());
   for (size_t i = 0; i < h.size(); ++i) ASSERT_EQ(h[i], h3[i]) << i;
   // Macroscopic rows equal the StepResults.
-  const auto E = read_doubles(f, "macro/E"), S = read_doubles(f, "macro/S"), st = read_doubles(f, "macro/step");
+  const auto E = read_doubles(f, "macro/E"), S = read_doubles(f, "macro/S"),
+             st = read_doubles(f, "macro/step");
   ASSERT_EQ(E.size(), 24u);
   for (int s = 0; s < 4; ++s) {
     EXPECT_EQ(st[s], double(s + 1));
@@ -163,21 +167,25 @@ TEST(Hdf5Checkpoint, RestartContinuesLikeAnUninterruptedRun) {
   std::vector<StepResult> full;
   {
     QuasiStaticSolver s(m, {});
-    s.run(segments(), [&](const StepResult& r) { full.push_back(r); }, nullptr);
+    s.run(
+        segments(), [&](const StepResult& r) { full.push_back(r); }, nullptr);
   }
   std::vector<double> xc, xp, hist;
   {
     QuasiStaticSolver s(m, {});
     try {
-      s.run(segments(), [&](const StepResult& r) {
-        if (r.step == 2) {
-          write_checkpoint(path, s, kDeck);
-          xc = local(s.committed_unknowns());
-          xp = local(s.previous_unknowns());
-          hist = s.history().committed_data();
-          throw Stop{};
-        }
-      }, nullptr);
+      s.run(
+          segments(),
+          [&](const StepResult& r) {
+            if (r.step == 2) {
+              write_checkpoint(path, s, kDeck);
+              xc = local(s.committed_unknowns());
+              xp = local(s.previous_unknowns());
+              hist = s.history().committed_data();
+              throw Stop{};
+            }
+          },
+          nullptr);
     } catch (const Stop&) {
     }
   }
@@ -193,7 +201,8 @@ TEST(Hdf5Checkpoint, RestartContinuesLikeAnUninterruptedRun) {
   EXPECT_EQ(c.history, hist);
   s.restore(c.progress, c.xc, c.xp, c.history);
   std::vector<StepResult> rest;
-  s.run(segments(), [&](const StepResult& r) { rest.push_back(r); }, nullptr);
+  s.run(
+      segments(), [&](const StepResult& r) { rest.push_back(r); }, nullptr);
   ASSERT_EQ(rest.size(), 2u);
   ASSERT_EQ(full.size(), 4u);
   for (size_t i = 0; i < 2; ++i) {
@@ -215,16 +224,19 @@ TEST(Hdf5Checkpoint, FailedWriteKeepsThePreviousCheckpoint) {
   QuasiStaticSolver s(m, {});
   int rank = 0;
   MPI_Comm_rank(m.comm, &rank);
-  s.run(segments(), [&](const StepResult& r) {
-    if (r.step == 2) write_checkpoint(path, s, kDeck);
-    if (r.step == 3) {
-      // The temporary file cannot be created (a folder is in its place): the
-      // write fails, as a crash before the rename would.
-      if (rank == 0) fs::create_directories(path + ".tmp");
-      MPI_Barrier(m.comm);
-      EXPECT_ANY_THROW(write_checkpoint(path, s, kDeck));
-    }
-  }, nullptr);
+  s.run(
+      segments(),
+      [&](const StepResult& r) {
+        if (r.step == 2) write_checkpoint(path, s, kDeck);
+        if (r.step == 3) {
+          // The temporary file cannot be created (a folder is in its place): the
+          // write fails, as a crash before the rename would.
+          if (rank == 0) fs::create_directories(path + ".tmp");
+          MPI_Barrier(m.comm);
+          EXPECT_ANY_THROW(write_checkpoint(path, s, kDeck));
+        }
+      },
+      nullptr);
   QuasiStaticSolver t(m, {});
   const Checkpoint c = read_checkpoint(path, m, t);
   EXPECT_EQ(c.progress.step, 2);
@@ -234,9 +246,7 @@ TEST(Hdf5Checkpoint, RefusesAFileThatIsNotACheckpoint) {
   const ModelInput in = input();
   Model m = build_model(in, PETSC_COMM_WORLD);
   const fs::path dir = temp_dir("refuse");
-  {
-    Hdf5Results r(m, (dir / "results.h5").string(), kDeck, "test.in");
-  }
+  { Hdf5Results r(m, (dir / "results.h5").string(), kDeck, "test.in"); }
   QuasiStaticSolver s(m, {});
   try {
     read_checkpoint((dir / "results.h5").string(), m, s);
