@@ -5,6 +5,7 @@
 #include <petscsys.h>
 
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -94,6 +95,36 @@ std::vector<StepResult> read_steps_csv(const std::string& path, long last_step) 
 /// Thrown from on_step to end the run after the step that -linkfem_stop_after_step names.
 struct StopRequested {};
 
+/// SIGINT/SIGTERM (Ctrl-C, a batch system's time limit): remembered here and
+/// acted on after the current step is committed, so the run ends with a
+/// checkpoint of that step and a message instead of losing it.
+volatile std::sig_atomic_t g_signal = 0;
+extern "C" void remember_signal(int sig) { g_signal = sig; }
+
+class SignalGuard {
+ public:
+  SignalGuard() {
+    struct sigaction sa {};
+    sa.sa_handler = remember_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &old_int_);
+    sigaction(SIGTERM, &sa, &old_term_);
+  }
+  ~SignalGuard() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  /// The signal any rank received (collective), 0 if none.
+  static int received(MPI_Comm comm) {
+    int mine = g_signal, any = 0;
+    MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, comm);
+    return any;
+  }
+
+ private:
+  struct sigaction old_int_ {}, old_term_ {};
+};
+
 class QuasiStaticRunner : public AnalysisRunner {
  public:
   QuasiStaticRunner(QuasiStaticSettings s, std::vector<LoadSegment> segs, long vtk_every, long checkpoint_every)
@@ -101,6 +132,7 @@ class QuasiStaticRunner : public AnalysisRunner {
 
   int run(RunContext& ctx) override {
     settings_.stabilization = stabilization_from_options();
+    const SignalGuard signals;
     QuasiStaticSolver solver(ctx.model, settings_);
     const std::filesystem::path out(ctx.output_dir);
     // Restart (linkfem DECK --restart FILE.h5): the state of the checkpointed
@@ -157,6 +189,7 @@ class QuasiStaticRunner : public AnalysisRunner {
         last_checkpoint = r.step;
       }
       if (stop_after > 0 && r.step == stop_after) throw StopRequested{};
+      if ((signal_ = SignalGuard::received(ctx.model.comm)) != 0) throw StopRequested{};
     };
     std::string message;
     QuasiStaticOutcome outcome = QuasiStaticOutcome::Completed;
@@ -164,7 +197,10 @@ class QuasiStaticRunner : public AnalysisRunner {
       outcome = solver.run(segments_, on_step, &message);
     } catch (const StopRequested&) {
       outcome = QuasiStaticOutcome::Stopped;
-      message = "after step " + std::to_string(stop_after) + " as asked (-linkfem_stop_after_step)";
+      message = signal_ ? "interrupted by " + std::string(signal_ == SIGINT ? "SIGINT" : "SIGTERM") + " after step " +
+                              std::to_string(last.step) + "; checkpoint " + checkpoint +
+                              " (continue with --restart " + checkpoint + ")"
+                        : "after step " + std::to_string(stop_after) + " as asked (-linkfem_stop_after_step)";
     }
     if (checkpoint_every_ > 0 && last.step > last_checkpoint) write_checkpoint(checkpoint, solver, ctx.input.deck_text);
     if (vtk && last.step > 0 && last_vtk != last.step) vtk->write(solver, last);
@@ -179,6 +215,7 @@ class QuasiStaticRunner : public AnalysisRunner {
         std::fprintf(stderr, "linkfem: quasistatic: giving up: %s; the %ld steps done are in %s\n", message.c_str(),
                      last.step, (out / "steps.csv").string().c_str());
     }
+    if (signal_) return 128 + signal_;
     return outcome == QuasiStaticOutcome::StepTooSmall ? 4 : 0;
   }
 
@@ -187,6 +224,7 @@ class QuasiStaticRunner : public AnalysisRunner {
   std::vector<LoadSegment> segments_;
   long vtk_every_;
   long checkpoint_every_;
+  int signal_ = 0;
 };
 
 std::unique_ptr<AnalysisRunner> prepare(const ModelInput& in) {
