@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "registry/registry.hpp"
 #include "deck/params.hpp"
 
 namespace linkfem {
@@ -39,17 +40,15 @@ struct AnalysisFactory {
   std::vector<std::string> records;                  ///< record keywords owned by this analysis
   std::function<std::unique_ptr<AnalysisRunner>(const ModelInput&)> prepare;
   std::string doc;
+  std::string origin = "built-in";
 };
 
-class AnalysisRegistry {
+class AnalysisRegistry : public Registry<AnalysisFactory> {
  public:
   static AnalysisRegistry& instance();
-  void add(AnalysisFactory f);  ///< throws on a duplicate name
-  const AnalysisFactory* find(const std::string& name) const;
-  std::vector<std::string> names() const;
 
  private:
-  std::map<std::string, AnalysisFactory> factories_;
+  AnalysisRegistry() : Registry("analysis") {}
 };
 
 bool register_analysis_or_die(AnalysisFactory f);

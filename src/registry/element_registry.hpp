@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "registry/registry.hpp"
 #include "elements/link_element.hpp"
 
 namespace linkfem {
@@ -28,15 +29,12 @@ struct ElementFactory {
   std::function<std::unique_ptr<LinkElement>(const LinkSpec&)> make;
 };
 
-class ElementRegistry {
+class ElementRegistry : public Registry<ElementFactory> {
  public:
   static ElementRegistry& instance();
-  void add(ElementFactory f);  ///< throws std::runtime_error on a duplicate name
-  const ElementFactory* find(const std::string& name) const;
-  std::vector<std::string> names() const;
 
  private:
-  std::map<std::string, ElementFactory> factories_;
+  ElementRegistry() : Registry("element") {}
 };
 
 bool register_element_or_die(ElementFactory f);

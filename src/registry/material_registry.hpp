@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "registry/registry.hpp"
 #include "deck/params.hpp"
 #include "materials/link_material.hpp"
 
@@ -28,16 +29,12 @@ struct MaterialFactory {
   }
 };
 
-class MaterialRegistry {
+class MaterialRegistry : public Registry<MaterialFactory> {
  public:
   static MaterialRegistry& instance();
-  /// Throws std::runtime_error on a duplicate name.
-  void add(MaterialFactory f);
-  const MaterialFactory* find(const std::string& name) const;
-  std::vector<std::string> names() const;
 
  private:
-  std::map<std::string, MaterialFactory> factories_;
+  MaterialRegistry() : Registry("material") {}
 };
 
 /// Used by the registration macro: adds, or prints the clash and exits.
