@@ -10,6 +10,7 @@
 #include "analysis/calibrate.hpp"
 #include "analysis/sweep_args.hpp"
 #include "app/commands.hpp"
+#include "app/petsc_main.hpp"
 #include "output/json.hpp"
 #include "util/error.hpp"
 
@@ -79,12 +80,11 @@ int calibrate_command(int argc, char** argv) {
       return 0;
     }
   static const char help[] = "linkfem calibrate (see --help)\n";
-  if (PetscInitialize(&argc, &argv, nullptr, help) != 0) return 3;
-  int rank = 0;
-  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
-  int code = 0;
   bool json = false;
-  try {
+  const auto json_error = [&](const InputError& e) {
+    if (json) std::printf("{\"ok\": false, \"error\": %s}\n", json_quote(e.what()).c_str());
+  };
+  return run_under_petsc(argc, argv, help, [&](int rank) {
     CalibrateOptions o;
     bool quiet = false, have_E = false, have_nu = false, have_ratio = false;
     const std::vector<std::string> names = {"--E", "--nu", "--ratio", "--n", "--seeds", "--first-seed", "--cache",
@@ -140,19 +140,8 @@ int calibrate_command(int argc, char** argv) {
       else if (r.reachable) print_text(o, r);
       if (!r.reachable) std::fprintf(stderr, "linkfem: calibrate: %s\n", r.message.c_str());
     }
-    code = r.reachable ? 0 : 1;
-  } catch (const InputError& e) {
-    if (rank == 0) {
-      std::fprintf(stderr, "linkfem: error: %s\n", e.what());
-      if (json) std::printf("{\"ok\": false, \"error\": %s}\n", json_quote(e.what()).c_str());
-    }
-    code = 1;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "linkfem: error (rank %d): %s\n", rank, e.what());
-    code = 2;
-  }
-  PetscFinalize();
-  return code;
+    return r.reachable ? 0 : 1;
+  }, json_error);
 }
 
 }  // namespace linkfem

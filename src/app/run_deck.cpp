@@ -9,6 +9,7 @@
 
 #include "app/collective_io.hpp"
 #include "app/commands.hpp"
+#include "app/petsc_main.hpp"
 #include "deck/record.hpp"
 #include "model/build_model.hpp"
 #include "model/model_input.hpp"
@@ -116,21 +117,7 @@ int run(int argc, char** argv, bool root) {
 int run_deck_command(int argc, char** argv) {
   static const char help[] =
       "linkfem DECK [-o OUTDIR] [--plugin LIB] [--max-input-mb N] [--restart FILE.h5] [PETSc options]\n";
-  if (PetscInitialize(&argc, &argv, nullptr, help) != 0) return 3;
-  int rank = 0;
-  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
-  int code = 0;
-  try {
-    code = run(argc, argv, rank == 0);
-  } catch (const InputError& e) {
-    if (rank == 0) std::fprintf(stderr, "linkfem: error: %s\n", e.what());
-    code = 1;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "linkfem: error (rank %d): %s\n", rank, e.what());
-    code = 2;
-  }
-  PetscFinalize();
-  return code;
+  return run_under_petsc(argc, argv, help, [&](int rank) { return run(argc, argv, rank == 0); });
 }
 
 }  // namespace linkfem

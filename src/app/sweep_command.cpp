@@ -10,6 +10,7 @@
 #include "analysis/sweep.hpp"
 #include "analysis/sweep_args.hpp"
 #include "app/commands.hpp"
+#include "app/petsc_main.hpp"
 #include "util/error.hpp"
 
 namespace linkfem {
@@ -112,11 +113,7 @@ int sweep_command(int argc, char** argv) {
       std::fputs(kSweepUsage, stdout);
       return 0;
     }
-  if (PetscInitialize(&argc, &argv, nullptr, help) != 0) return 3;
-  int rank = 0;
-  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
-  int code = 0;
-  try {
+  return run_under_petsc(argc, argv, help, [&](int rank) {
     SweepCommandLine cl = parse(argc, argv);
     PetscBool set = PETSC_FALSE;
     PetscOptionsHasName(nullptr, nullptr, "-linkfem_count_modes", &set);
@@ -126,15 +123,8 @@ int sweep_command(int argc, char** argv) {
     if (rank == 0)
       std::printf("sweep: %ld runs: %ld computed, %ld already in %s, %ld skipped (impossible); %.1f s\n", s.total,
                   s.done, s.resumed, cl.opt.csv.c_str(), s.skipped, s.wall_s);
-  } catch (const InputError& e) {
-    if (rank == 0) std::fprintf(stderr, "linkfem: error: %s\n", e.what());
-    code = 1;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "linkfem: error (rank %d): %s\n", rank, e.what());
-    code = 2;
-  }
-  PetscFinalize();
-  return code;
+    return 0;
+  });
 }
 
 }  // namespace linkfem
