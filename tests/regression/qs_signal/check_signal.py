@@ -7,6 +7,7 @@ usage: check_signal.py LINKFEM DATA_DIR OUT_DIR
 """
 import csv
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -29,6 +30,8 @@ def rows(path):
 
 
 full, cut = os.path.join(out, "full"), os.path.join(out, "cut")
+for d in (full, cut):  # a previous run's steps.csv must not be mistaken for this one's
+    shutil.rmtree(d, ignore_errors=True)
 subprocess.run([exe, deck, "-o", full], check=True, stdout=subprocess.DEVNULL)
 
 p = subprocess.Popen([exe, deck, "-o", cut], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
