@@ -132,31 +132,13 @@ HomogenizationResult homogenize(const Model& model, const std::function<void(con
     if (e0 + k >= lo && e0 + k < hi) LF_PETSC(VecSetValue(xp, e0 + k, 1.0, INSERT_VALUES));
     LF_PETSC(VecAssemblyBegin(xp));
     LF_PETSC(VecAssemblyEnd(xp));
-    LF_PETSC(MatMult(K, xp, b));
-    LF_PETSC(VecScale(b, -1.0));
-    {
-      PetscScalar* bb;
-      const PetscScalar* pp;
-      LF_PETSC(VecGetArray(b, &bb));
-      LF_PETSC(VecGetArrayRead(xp, &pp));
-      for (PetscInt row : cons.rows) bb[row - lo] = cons.diagonal * pp[row - lo];
-      LF_PETSC(VecRestoreArrayRead(xp, &pp));
-      LF_PETSC(VecRestoreArray(b, &bb));
-    }
+    prescribed_rhs(K, xp, cons, b);
     // Start from the affine field u = H (x − x_pinned), φ = axial vector of the
     // skew part of H: it satisfies the constraints and (7), and leaves only the
     // fluctuations to the Krylov solver.
     affine_guess(model, k, x);
-    LF_PETSC(KSPSolve(ksp, b, x));
-    KSPConvergedReason reason;
-    LF_PETSC(KSPGetConvergedReason(ksp, &reason));
-    PetscInt its;
-    LF_PETSC(KSPGetIterationNumber(ksp, &its));
-    res.iterations[k] = int(its);
-    if (reason <= 0)
-      throw std::runtime_error("homogenization: the linear solve of load case " + std::to_string(k + 1) +
-                               " did not converge (" + KSPConvergedReasons[reason] + " after " +
-                               std::to_string(its) + " iterations)");
+    res.iterations[k] = solve_or_throw(ksp, b, x, "homogenization: the linear solve of load case " +
+                                                      std::to_string(k + 1));
     lap("solve");
     // Reactions on the E DOFs: the macroscopic stress × V (MODEL.md §2).
     LF_PETSC(MatMult(K, x, r));
@@ -170,7 +152,7 @@ HomogenizationResult homogenize(const Model& model, const std::function<void(con
     MPI_Allreduce(MPI_IN_PLACE, s.data(), 9, MPI_DOUBLE, MPI_SUM, model.comm);
     res.D_love_weber.col(k) = voigt(0.5 * (s + s.transpose()) / model.volume);
     lap("stress_recovery");
-    report("load case " + std::to_string(k + 1) + "/6: " + std::to_string(its) + " iterations");
+    report("load case " + std::to_string(k + 1) + "/6: " + std::to_string(res.iterations[k]) + " iterations");
   }
 
   // Counting needs a sparse LDLᵀ factorisation (O(N²) in 3D): on by default for small cells.

@@ -118,27 +118,9 @@ KinematicHomogenizationResult homogenize_kinematic(const Model& model, double la
       }
       LF_PETSC(VecRestoreArray(xp, &a));
     }
-    LF_PETSC(MatMult(K, xp, b));
-    LF_PETSC(VecScale(b, -1.0));
-    {
-      PetscScalar* bb;
-      const PetscScalar* pp;
-      LF_PETSC(VecGetArray(b, &bb));
-      LF_PETSC(VecGetArrayRead(xp, &pp));
-      for (PetscInt row : cons.rows) bb[row - lo] = cons.diagonal * pp[row - lo];
-      LF_PETSC(VecRestoreArrayRead(xp, &pp));
-      LF_PETSC(VecRestoreArray(b, &bb));
-    }
-    LF_PETSC(KSPSolve(ksp, b, x));
-    KSPConvergedReason reason;
-    LF_PETSC(KSPGetConvergedReason(ksp, &reason));
-    PetscInt its;
-    LF_PETSC(KSPGetIterationNumber(ksp, &its));
-    res.iterations[k] = int(its);
-    if (reason <= 0)
-      throw std::runtime_error("kinematic homogenization: the linear solve of load case " + std::to_string(k + 1) +
-                               " did not converge (" + KSPConvergedReasons[reason] + " after " +
-                               std::to_string(its) + " iterations)");
+    prescribed_rhs(K, xp, cons, b);
+    res.iterations[k] = solve_or_throw(ksp, b, x, "kinematic homogenization: the linear solve of load case " +
+                                                      std::to_string(k + 1));
     // Love–Weber σ = (1/V) Σ F ⊗ l, all links and the inside ones; and the
     // boundary reactions of the inside links, Σ_boundary f ⊗ (x − x_c), equal
     // to the latter when the interior is in equilibrium.

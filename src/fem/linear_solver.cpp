@@ -24,6 +24,32 @@ Constraints make_constraints(const Model& m, const std::vector<int>& prescribed_
   return c;
 }
 
+void prescribed_rhs(Mat K, Vec xbar, const Constraints& c, Vec b) {
+  LF_PETSC(MatMult(K, xbar, b));
+  LF_PETSC(VecScale(b, -1.0));
+  PetscInt lo, hi;
+  LF_PETSC(VecGetOwnershipRange(b, &lo, &hi));
+  PetscScalar* bb;
+  const PetscScalar* xx;
+  LF_PETSC(VecGetArray(b, &bb));
+  LF_PETSC(VecGetArrayRead(xbar, &xx));
+  for (PetscInt row : c.rows) bb[row - lo] = c.diagonal * xx[row - lo];
+  LF_PETSC(VecRestoreArrayRead(xbar, &xx));
+  LF_PETSC(VecRestoreArray(b, &bb));
+}
+
+int solve_or_throw(KSP ksp, Vec b, Vec x, const std::string& what) {
+  LF_PETSC(KSPSolve(ksp, b, x));
+  KSPConvergedReason reason;
+  LF_PETSC(KSPGetConvergedReason(ksp, &reason));
+  PetscInt its;
+  LF_PETSC(KSPGetIterationNumber(ksp, &its));
+  if (reason <= 0)
+    throw std::runtime_error(what + " did not converge (" + KSPConvergedReasons[reason] + " after " +
+                             std::to_string(its) + " iterations)");
+  return int(its);
+}
+
 PetscMat constrained_copy(Mat K, const Constraints& c) {
   PetscMat Kc;
   LF_PETSC(MatDuplicate(K, MAT_COPY_VALUES, Kc.out()));

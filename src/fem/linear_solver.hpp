@@ -2,6 +2,7 @@
 /// The linear-algebra pieces shared by the analyses: prescribed DOFs, the
 /// stabilised preconditioning matrix that keeps zero-energy modes (MODEL.md §1)
 /// away from the factorisation, and the KSP with size-dependent defaults.
+#include <string>
 #include <vector>
 
 #include "fem/petsc_handles.hpp"
@@ -18,6 +19,14 @@ struct Constraints {
 /// Rows of the 3 translations of the pinned particle and the chosen macro-strain
 /// components (indices 0..5 into {Ex, Ey, Ez, Eyz, Ezx, Exy}), this rank's part.
 Constraints make_constraints(const Model& m, const std::vector<int>& prescribed_strains, Mat K);
+
+/// Right-hand side for prescribed values x̄ (zero elsewhere): b = −K x̄ on the
+/// free rows, diagonal·x̄ on the prescribed ones (matching constrained_copy).
+void prescribed_rhs(Mat K, Vec xbar, const Constraints& c, Vec b);
+
+/// KSPSolve that throws (naming `what`, the reason in words and the iteration
+/// count) unless it converged; returns the iteration count.
+int solve_or_throw(KSP ksp, Vec b, Vec x, const std::string& what);
 
 /// K with the prescribed rows and columns replaced by diagonal·I.
 PetscMat constrained_copy(Mat K, const Constraints& c);
