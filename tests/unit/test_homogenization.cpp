@@ -18,6 +18,7 @@
 #include "model/build_model.hpp"
 #include "model/link_search.hpp"
 #include "packing/packing_io.hpp"
+#include "cell_fixtures.hpp"
 #include "petsc_test_main.hpp"
 
 namespace linkfem {
@@ -25,45 +26,10 @@ namespace {
 
 using Mat = Eigen::MatrixXd;
 
-ModelInput make_input(const Packing& p, double ratio, double kn, double ks) {
-  ModelInput in;
-  in.analysis = "homogenization";
-  in.packing = p;
-  in.packing_source = "test";
-  LinksRule rule;
-  rule.ratio = ratio;
-  rule.material = 1;
-  in.links_rule = rule;
-  in.materials[1] = {1, "LinkElastic", std::make_shared<LinkElastic>(kn, ks), {}};
-  return in;
-}
-
-/// n×n×n simple cubic cell of spheres of radius R at (i + ½) a, a = 2R.
-Packing simple_cubic(int n, double R) {
-  Packing p;
-  const double a = 2 * R;
-  p.cell = Vec3::Constant(n * a);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j)
-      for (int k = 0; k < n; ++k) {
-        p.x.emplace_back((i + 0.5) * a, (j + 0.5) * a, (k + 0.5) * a);
-        p.r.push_back(R);
-      }
-  return p;
-}
-
-/// docs/derivations.md: D_e = diag(π k_N/4 ×3, π k_S/8 ×3) for R = 1 (any R:
-/// A/a² = π/4 is scale free).
-Mat6 simple_cubic_closed_form(double kn, double ks) {
-  Mat6 D = Mat6::Zero();
-  for (int i = 0; i < 3; ++i) {
-    D(i, i) = M_PI * kn / 4;
-    D(3 + i, 3 + i) = M_PI * ks / 8;
-  }
-  return D;
-}
-
-double rel(const Mat6& a, const Mat6& b) { return (a - b).norm() / b.norm(); }
+using test::make_input;
+using test::rel;
+using test::simple_cubic;
+using test::simple_cubic_closed_form;
 
 Packing yade(int n) {
   return read_packing(std::string(LINKFEM_TEST_DATA) + "/yade_N" + std::to_string(n) + "_s1.txt");
