@@ -97,7 +97,9 @@ int run(int argc, char** argv, bool root) {
   auto runner = analysis->prepare(input);  // validates the analysis' own records
   const double t_read = MPI_Wtime();
 
-  Model model = build_model(input, PETSC_COMM_WORLD, partition_method_from_options());
+  Model model;  // an analysis that makes its own models gets an empty one
+  model.comm = PETSC_COMM_WORLD;
+  if (analysis->builds_model) model = build_model(input, PETSC_COMM_WORLD, partition_method_from_options());
   const double t_model = MPI_Wtime();
 
   RunContext ctx{model, input, cl.output_dir.empty() ? input.output_dir : cl.output_dir, root, {}};

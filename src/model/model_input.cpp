@@ -114,6 +114,7 @@ ModelInput read_model_input(const Deck& deck, const TextFileReader& read_file) {
   });
   in.analysis = analysis->name;
   std::vector<std::string> known = kModelRecords;
+  if (!analysis->builds_model) known = {"Analysis", "Output", "Plugin"};
   known.insert(known.end(), analysis->records.begin(), analysis->records.end());
 
   std::optional<Vec3> cell;
@@ -130,6 +131,14 @@ ModelInput read_model_input(const Deck& deck, const TextFileReader& read_file) {
       in.analysis_records.push_back(r);
       continue;
     }
+    if (!analysis->builds_model && kw != "Output" &&
+        std::find(kModelRecords.begin(), kModelRecords.end(), kw) != kModelRecords.end())
+      throw InputError(r.loc(), "a '" + kw + "' record does not belong in an 'Analysis " + in.analysis +
+                                    "' deck: this analysis makes its own models (its records: " + [&] {
+                                      std::string s;
+                                      for (const auto& k : known) s += (s.empty() ? "" : ", ") + k;
+                                      return s;
+                                    }() + ")");
     if (kw == "Cell") {
       if (cell) throw InputError(r.loc(), "second Cell record (the first is at " + cell_loc.str() + ")");
       const ParamValues v = parse_record(r, {false, false, 1, 3}, cell_spec());
@@ -211,6 +220,8 @@ ModelInput read_model_input(const Deck& deck, const TextFileReader& read_file) {
                                     }() + ")");
     }
   }
+
+  if (!analysis->builds_model) return in;
 
   // The particles: a packing file, a generated packing, or Particle records.
   if (packing_rec && !particles.empty())

@@ -41,6 +41,10 @@ struct AnalysisFactory {
   std::function<std::unique_ptr<AnalysisRunner>(const ModelInput&)> prepare;
   std::string doc;
   std::string origin = "built-in";
+  /// false: the analysis makes its own models (a sweep over packings): its deck
+  /// has no model records (Packing, Cell, Particle, Links, Link, Material) and
+  /// the front end builds no Model (RunContext::model is an empty one).
+  bool builds_model = true;
 };
 
 class AnalysisRegistry : public Registry<AnalysisFactory> {
