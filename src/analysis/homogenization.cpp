@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "analysis/homogenization_operators.hpp"
 #include "elements/particle_link.hpp"
 #include "fem/assembler.hpp"
 #include "fem/linear_solver.hpp"
@@ -62,6 +63,12 @@ void affine_guess(const Model& m, int k, Vec x) {
 }  // namespace
 
 HomogenizationResult homogenize(const Model& model, const std::function<void(const std::string&)>& progress) {
+  HomogenizationOperators ops(model, false);
+  return homogenize(model, ops, progress);
+}
+
+HomogenizationResult homogenize(const Model& model, HomogenizationOperators& ops,
+                                const std::function<void(const std::string&)>& progress) {
   HomogenizationResult res;
   auto tic = MPI_Wtime();
   const double t_begin = tic;
@@ -76,12 +83,8 @@ HomogenizationResult homogenize(const Model& model, const std::function<void(con
     std::snprintf(buf, sizeof buf, " (%.2f s)", MPI_Wtime() - t_begin);
     progress(what + buf);
   };
-  HistoryStore history(model);
-  Assembler asm_(model, history);
-  PetscMat K = asm_.create_matrix();
-  PetscVec u = asm_.create_vector();
-  LF_PETSC(VecZeroEntries(u));
-  asm_.assemble(u, nullptr, K, TangentKind::Elastic);
+  Assembler& asm_ = ops.assembler();
+  Mat K = ops.assemble_stiffness();
   {
     MatInfo info;
     LF_PETSC(MatGetInfo(K, MAT_GLOBAL_SUM, &info));
@@ -107,17 +110,12 @@ HomogenizationResult homogenize(const Model& model, const std::function<void(con
     res.analytic = analytic_estimate(D0(0, 0), D0(1, 1), sal / model.volume);
   }
 
-  // All six strains are prescribed: the solve needs only the particle block.
-  // Assembled without the control couplings, it has no dense row, and after the
-  // constraints it equals the constrained full K entry by entry.
-  PetscMat Kp = asm_.create_matrix(Coupling::ParticlesOnly);
-  asm_.assemble(u, nullptr, Kp, TangentKind::Elastic, Coupling::ParticlesOnly);
-  const Constraints cons = make_constraints(model, {0, 1, 2, 3, 4, 5}, K);
-  PetscMat Kc = constrained_copy(Kp, cons);
-  PetscMat P = stabilised_copy(model, K, Kc, cons, stabilization_from_options());
-  PetscKSP ksp = make_linear_solver(model, Kc, P, &res.solver);
-  LF_PETSC(KSPSetInitialGuessNonzero(ksp, PETSC_TRUE));
-  LF_PETSC(KSPSetUp(ksp));
+  // K_c (the particle block, strains and pinned translations prescribed), the
+  // stabilised P and the KSP, made or refilled: analysis/homogenization_operators.hpp.
+  ops.set_up_solver(&res.solver);
+  const Constraints& cons = ops.constraints();
+  Mat Kc = ops.constrained();
+  KSP ksp = ops.solver();
   lap("solver_setup");
   report("assembled and set up " + res.solver);
 

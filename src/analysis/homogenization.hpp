@@ -33,4 +33,14 @@ struct HomogenizationResult {
 HomogenizationResult homogenize(const Model& model,
                                 const std::function<void(const std::string&)>& progress = nullptr);
 
+class HomogenizationOperators;  // analysis/homogenization_operators.hpp
+
+/// As homogenize(model), with the matrices and the solver kept in `ops` (made
+/// for this model): a later call after a change of the link materials only
+/// (same link graph, e.g. a k_S/k_N sweep) refills their values and lets the
+/// solver reuse its pattern-dependent set-up. The results are those of
+/// homogenize(model) to the solver's tolerance. Collective.
+HomogenizationResult homogenize(const Model& model, HomogenizationOperators& ops,
+                                const std::function<void(const std::string&)>& progress = nullptr);
+
 }  // namespace linkfem
