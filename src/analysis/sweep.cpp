@@ -6,7 +6,12 @@
 #include <set>
 #include <sstream>
 
+#include <petscsys.h>
+
+#include <optional>
+
 #include "analysis/homogenization.hpp"
+#include "analysis/homogenization_operators.hpp"
 #include "analysis/sweep_model.hpp"
 #include "analysis/sweep_record.hpp"
 #include "model/build_model.hpp"
@@ -215,11 +220,14 @@ SweepSummary run_sweep(const SweepOptions& opt, MPI_Comm comm) {
       }
       const double t_model = MPI_Wtime() - tm;
       t_runs += t_model;
+      // Declared after the model, which it refers to, so it goes first.
+      std::optional<HomogenizationOperators> ops;
       for (size_t k = 0; k < todo.size(); ++k) {
         const double a = todo[k];
         const double tr = MPI_Wtime();
         set_elastic_links(model, opt.kn, opt.kn * a);
-        HomogenizationResult res = homogenize(model);
+        if (!ops || !opt.reuse) ops.emplace(model, opt.reuse);
+        HomogenizationResult res = homogenize(model, *ops);
         // The packing and the model are made once and shared by the rows that use them.
         res.timings["packing"] = (k == 0 && generated) ? t_packing : 0.0;
         res.timings["model_setup"] = k == 0 ? t_model : 0.0;
@@ -243,6 +251,26 @@ SweepSummary run_sweep(const SweepOptions& opt, MPI_Comm comm) {
   if (out) std::fclose(out);
   sum.wall_s = MPI_Wtime() - t0;
   return sum;
+}
+
+std::string default_cache_dir(const std::string& csv) {
+  return (std::filesystem::path(csv).parent_path() / "packings").string();
+}
+
+void apply_sweep_petsc_options(SweepOptions& opt) {
+  PetscBool reuse = opt.reuse ? PETSC_TRUE : PETSC_FALSE;
+  LF_PETSC(PetscOptionsGetBool(nullptr, nullptr, "-linkfem_sweep_reuse", &reuse, nullptr));
+  opt.reuse = reuse == PETSC_TRUE;
+  PetscBool set = PETSC_FALSE;
+  LF_PETSC(PetscOptionsHasName(nullptr, nullptr, "-linkfem_count_modes", &set));
+  if (!set) LF_PETSC(PetscOptionsSetValue(nullptr, "-linkfem_count_modes", opt.count_modes ? "true" : "false"));
+}
+
+std::string sweep_summary_line(const SweepSummary& s, const std::string& csv) {
+  char b[1024];
+  std::snprintf(b, sizeof b, "sweep: %ld runs: %ld computed, %ld already in %s, %ld skipped (impossible); %.1f s",
+                s.total, s.done, s.resumed, csv.c_str(), s.skipped, s.wall_s);
+  return b;
 }
 
 }  // namespace linkfem

@@ -2,7 +2,11 @@
 /// Micro–macro parametric study (MODEL.md §3–4): over N, seeds, I_R and k_S/k_N,
 /// obtain the packings, homogenize, append one CSV row per run. One Model per
 /// (packing, I_R) serves every k_S/k_N (only the link material is swapped).
-/// Resumable: rows already in the CSV (same key) are not recomputed.
+/// Resumable: rows already in the CSV (same key) are not recomputed. With reuse
+/// on, the matrices and the solver set-up of one model also serve every k_S/k_N
+/// (src/analysis/homogenization_operators.hpp). The command line (`linkfem
+/// sweep`) and the deck (`Analysis sweep`) fill the same SweepOptions and call
+/// the same functions below.
 #include <mpi.h>
 
 #include <cstdint>
@@ -23,6 +27,8 @@ struct SweepOptions {
   std::string csv;                        ///< output CSV (appended to when resuming)
   std::string cache_dir;                  ///< generated packings are kept here
   int threads = 0;                        ///< generator threads
+  bool count_modes = false;               ///< count zero-energy modes in every run (slow)
+  bool reuse = true;                      ///< reuse matrices and solver set-up across k_S/k_N
   std::function<void(const std::string&)> progress;  ///< progress / skip lines (root only); may be null
 };
 
@@ -36,5 +42,16 @@ struct SweepSummary {
 
 /// Collective. Throws InputError for bad options or a CSV with other columns.
 SweepSummary run_sweep(const SweepOptions& opt, MPI_Comm comm);
+
+/// The cache folder a front end uses when none is given: CSV's folder/packings.
+std::string default_cache_dir(const std::string& csv);
+
+/// The PETSc options that steer a sweep, applied by both front ends before
+/// run_sweep: -linkfem_sweep_reuse B overrides opt.reuse; opt.count_modes sets
+/// -linkfem_count_modes (read by homogenize()) unless that option is given.
+void apply_sweep_petsc_options(SweepOptions& opt);
+
+/// "sweep: 4 runs: 4 computed, 0 already in s.csv, 0 skipped (impossible); 1.2 s"
+std::string sweep_summary_line(const SweepSummary& s, const std::string& csv);
 
 }  // namespace linkfem

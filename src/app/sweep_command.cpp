@@ -31,11 +31,12 @@ const char* kSweepUsage =
     "  --threads T       packing generator threads (default: all)\n"
     "  --count-modes     count zero-energy modes in every run (slow; off by default)\n"
     "  --quiet           no progress lines\n"
-    "  PETSc options (-ksp_type, -pc_type, ...) are passed on.\n";
+    "  -linkfem_sweep_reuse 0   set up matrices and solver afresh for every k_S/k_N (default 1: reuse)\n"
+    "  PETSc options (-ksp_type, -pc_type, ...) are passed on.\n"
+    "  The same sweep from a deck: 'Analysis sweep' (see inputs/sweep_demo.in).\n";
 
 struct SweepCommandLine {
   SweepOptions opt;
-  bool count_modes = false;
   bool quiet = false;
 };
 
@@ -47,7 +48,7 @@ SweepCommandLine parse(int argc, char** argv) {
                                           "--out", "--cache", "--threads", "--count-modes", "--quiet"};
   for (int a = 1; a < argc; ++a) {
     const std::string s = argv[a];
-    if (s == "--count-modes") { cl.count_modes = true; continue; }
+    if (s == "--count-modes") { o.count_modes = true; continue; }
     if (s == "--quiet") { cl.quiet = true; continue; }
     if (s.rfind("--", 0) != 0) {
       if (s.size() > 1 && s[0] == '-') {  // a PETSc option (and its value, if any)
@@ -100,7 +101,7 @@ SweepCommandLine parse(int argc, char** argv) {
     throw InputError("sweep: give --n and --seeds (or --packings)");
   if (o.ratios.empty()) throw InputError("sweep: --ratio LIST is required");
   if (o.ksr.empty()) throw InputError("sweep: --ksr LIST is required");
-  if (!have_cache) o.cache_dir = (std::filesystem::path(o.csv).parent_path() / "packings").string();
+  if (!have_cache) o.cache_dir = default_cache_dir(o.csv);
   return cl;
 }
 
@@ -115,14 +116,10 @@ int sweep_command(int argc, char** argv) {
     }
   return run_under_petsc(argc, argv, help, [&](int rank) {
     SweepCommandLine cl = parse(argc, argv);
-    PetscBool set = PETSC_FALSE;
-    PetscOptionsHasName(nullptr, nullptr, "-linkfem_count_modes", &set);
-    if (!set) PetscOptionsSetValue(nullptr, "-linkfem_count_modes", cl.count_modes ? "true" : "false");
+    apply_sweep_petsc_options(cl.opt);
     if (!cl.quiet) cl.opt.progress = [](const std::string& s) { std::fprintf(stderr, "%s\n", s.c_str()); };
     const SweepSummary s = run_sweep(cl.opt, PETSC_COMM_WORLD);
-    if (rank == 0)
-      std::printf("sweep: %ld runs: %ld computed, %ld already in %s, %ld skipped (impossible); %.1f s\n", s.total,
-                  s.done, s.resumed, cl.opt.csv.c_str(), s.skipped, s.wall_s);
+    if (rank == 0) std::printf("%s\n", sweep_summary_line(s, cl.opt.csv).c_str());
     return 0;
   });
 }

@@ -116,6 +116,14 @@ linkfem_bad_command(deck_missing "cannot open 'decks/no_such_deck.in': No such f
 linkfem_bad_command(deck_is_folder "'decks' is a folder, expected a file" decks)
 linkfem_bad_command(bad_size_limit "--max-input-mb expects a positive number, got '-5'" decks/size_limit.in --max-input-mb -5)
 
+# ---- the sweep deck (Analysis sweep): its list records and the model records it has no use for
+linkfem_bad_input(sweep_unknown_key
+  "decks/sweep_unknown_key.in:4:18: Sweep: unknown key 'ksrr' (did you mean 'ksr'?)")
+linkfem_bad_input(sweep_ratio_below_one
+  "decks/sweep_ratio_below_one.in:4:17: Sweep: ratio values must be >= 1 (I_R: L <= 2*I_R*R), got 0.9")
+linkfem_bad_input(sweep_model_record
+  "decks/sweep_model_record.in:4:1: a 'Links' record does not belong in an 'Analysis sweep' deck")
+
 # ---- packing files (each deck decks/pk_NAME.in reads packings/NAME.txt)
 linkfem_bad_input(pk_nan "packings/nan.txt:3:1: x is not finite ('nan')")
 linkfem_bad_input(pk_inf "packings/inf.txt:3:7: radius r is not finite ('inf')")
