@@ -47,6 +47,9 @@ endfunction()
 linkfem_room(lf_util src/util/*.cpp src/deck/*.cpp)
 linkfem_room(lf_packing src/packing/*.cpp)
 target_link_libraries(lf_packing PUBLIC lf_util)
+# The generator's force loop takes a square root per neighbour; without errno
+# the compiler inlines it instead of guarding every call for negative input.
+target_compile_options(lf_packing PRIVATE -fno-math-errno)
 linkfem_room(lf_core src/registry/*.cpp src/model/*.cpp src/fem/*.cpp src/analysis/*.cpp
              src/output/*.cpp src/app/*.cpp elements/*.cpp materials/*.cpp)
 target_link_libraries(lf_core PUBLIC lf_util lf_packing)

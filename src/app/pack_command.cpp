@@ -28,8 +28,8 @@ const char* kPackUsage =
     "  --overlap-target X    stop at mean overlap/R below X (default 3e-4)\n"
     "  --max-overlap X       clean-up: largest overlap/R in the file (default 1e-3)\n"
     "  --phi-start X         packing fraction of the random start (default 0.70)\n"
-    "  --force-tol X         FIRE: rms force / mean contact force at the end (default 1e-4)\n"
-    "  --max-iterations K    FIRE iterations of the final relaxation (default 20000)\n"
+    "  --force-tol X         FIRE: rms force / mean contact force at the end (default 1e-3)\n"
+    "  --max-iterations K    FIRE iterations of the final relaxation (default 3000)\n"
     "  --threads T           threads (default: all; the result does not depend on it)\n"
     "  --json                print the report as JSON\n"
     "  --quiet               no progress lines on stderr\n";

@@ -43,9 +43,12 @@ void check_options(const GeneratorOptions& o) {
   if (o.max_final_iterations < 1) bad("pack: max_final_iterations must be >= 1");
 }
 
+/// A kept state. The radii are kept with the centres because the particles
+/// are renumbered along the way (SoftSpheres::rebuild keeps them in Morton order).
 struct Saved {
   Eigen::Vector3d box;
   std::vector<Eigen::Vector3d> x;
+  std::vector<double> r;
 };
 
 }  // namespace
@@ -75,14 +78,6 @@ Packing generate_packing(const GeneratorOptions& opt, GeneratorReport* report) {
   s.x.resize(n);
   for (auto& xi : s.x)
     for (int k = 0; k < 3; ++k) xi[k] = rng.uniform() * side;
-  {
-    const std::vector<std::int32_t> order = morton_order(s.x, s.box, 1.0);
-    std::vector<Eigen::Vector3d> x(n);
-    std::vector<double> r(n);
-    for (std::size_t i = 0; i < n; ++i) x[i] = s.x[order[i]], r[i] = s.r[order[i]];
-    s.x.swap(x);
-    s.r.swap(r);
-  }
   s.v.assign(n, Eigen::Vector3d::Zero());
   s.f.assign(n, Eigen::Vector3d::Zero());
   const double rmax = *std::max_element(s.r.begin(), s.r.end());
@@ -172,12 +167,13 @@ Packing generate_packing(const GeneratorOptions& opt, GeneratorReport* report) {
     Saved state;
     GeneratorStage stage;
   };
-  std::vector<Kept> saved{{Saved{s.box, s.x}, cur}};
+  std::vector<Kept> saved{{Saved{s.box, s.x, s.r}, cur}};
   bool extrapolate = false;  // the last two kept states are consecutive on one path
   double lo = 0;
   auto restore_last = [&] {
     s.box = saved.back().state.box;
     s.x = saved.back().state.x;
+    s.r = saved.back().state.r;
     s.rebuild();
     extrapolate = false;
   };
@@ -194,7 +190,7 @@ Packing generate_packing(const GeneratorOptions& opt, GeneratorReport* report) {
         cur = run_stage(cur.phi + 0.8 * opt.overlap_target, opt.force_tol,
                         k < 2 ? 0.2 * opt.overlap_target : 0.0);
       if (cur.jammed) {
-        saved.back() = Kept{Saved{s.box, s.x}, cur};
+        saved.back() = Kept{Saved{s.box, s.x, s.r}, cur};
         if (cur.mean_overlap <= opt.overlap_target || !cur.converged) break;
         continue;  // relaxed to a larger overlap: decompress on
       }
@@ -220,7 +216,7 @@ Packing generate_packing(const GeneratorOptions& opt, GeneratorReport* report) {
     if (!(target > lo && target < hi.phi)) target = 0.5 * (lo + hi.phi);
     cur = run_stage(target, loose);
     if (cur.jammed) {
-      saved.push_back(Kept{Saved{s.box, s.x}, cur});
+      saved.push_back(Kept{Saved{s.box, s.x, s.r}, cur});
       if (saved.size() > 3) saved.erase(saved.begin());  // memory stays O(N)
       extrapolate = true;
     } else {
@@ -230,6 +226,7 @@ Packing generate_packing(const GeneratorOptions& opt, GeneratorReport* report) {
   }
   s.box = saved.back().state.box;
   s.x = saved.back().state.x;
+  s.r = saved.back().state.r;
   const GeneratorStage hi_stage = saved.back().stage;
 
   // 3. To the user's length unit (mean diameter 1 → 2R), cell [0, C).

@@ -22,8 +22,14 @@ struct GeneratorOptions {
   double phi_start = 0.70;        ///< φ of the random start (above jamming)
   double overlap_target = 3e-4;   ///< stop when the mean overlap / R of the contacts is below this
   double max_overlap = 1e-3;      ///< clean-up: largest overlap / R left in the written packing
-  double force_tol = 1e-4;        ///< FIRE: rms force / mean contact force at the final minimum
-  std::int64_t max_final_iterations = 20000;  ///< FIRE iterations allowed for the final relaxation
+  /// The final relaxation: FIRE to an rms force below force_tol times the
+  /// mean contact force, in at most max_final_iterations steps. The stages on
+  /// the way stop at 1e-2. Near jamming FIRE gains slowly (at N = 1e4, 20 000
+  /// steps took the residual from 1e-2 only to 3.6e-3), while φ and z hardly
+  /// move (z of the non-rattlers within ±0.03 from 2 000 to 20 000 steps), so
+  /// the default bounds the cost; the report gives the residual reached.
+  double force_tol = 1e-3;
+  std::int64_t max_final_iterations = 3000;
   int threads = 0;                ///< 0: all hardware threads (results do not depend on it)
   /// Progress lines (every `progress_interval` seconds of wall time); nullptr: quiet.
   std::function<void(const std::string&)> progress;

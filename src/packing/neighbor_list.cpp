@@ -1,6 +1,7 @@
 #include "packing/neighbor_list.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
@@ -47,12 +48,51 @@ void NeighborList::build(const std::vector<Eigen::Vector3d>& x, const Eigen::Vec
       offs[k] = {0};
   }
   const double rc2 = rc * rc;
-  // visit(i, emit) calls emit(j) for each neighbour j of i, in a fixed order.
+  const Eigen::Vector3d inv_box = box.cwiseInverse();
+  // visit(i, emit) calls emit(j, code) for each neighbour j of i, in a fixed
+  // order; code is j's image (see image_shifts).
+  //
+  // With at least 3 cells along every axis each adjacent cell is one image,
+  // known from the wrap of its cell index, so the candidates of a cell are
+  // tested against one shifted centre, from positions copied in cell order
+  // (contiguous loads). Otherwise the image is found per candidate.
+  const bool wide = nc[0] >= 3 && nc[1] >= 3 && nc[2] >= 3;
+  std::vector<double> cxs, cys, czs;
+  if (wide) {
+    cxs.resize(n), cys.resize(n), czs.resize(n);
+    for (std::size_t m = 0; m < n; ++m)
+      cxs[m] = x[members[m]][0], cys[m] = x[members[m]][1], czs[m] = x[members[m]][2];
+  }
+  const std::array<Eigen::Vector3d, 27> shifts = image_shifts(box);
   auto visit = [&](std::size_t i, auto&& emit) {
     const std::int64_t c = cell_of[i];
     const int cz = static_cast<int>(c % nc[2]);
     const int cy = static_cast<int>((c / nc[2]) % nc[1]);
     const int cx = static_cast<int>(c / (static_cast<std::int64_t>(nc[1]) * nc[2]));
+    if (wide) {
+      // wrap(q, n, s): the cell index back into [0, n) and the image digit
+      // s (0: j seen one box below, 1: same, 2: one box above).
+      auto wrap = [](int q, int nq, int& digit) {
+        digit = q < 0 ? 0 : q >= nq ? 2 : 1;
+        return q < 0 ? q + nq : q >= nq ? q - nq : q;
+      };
+      for (int ox = -1; ox <= 1; ++ox)
+        for (int oy = -1; oy <= 1; ++oy)
+          for (int oz = -1; oz <= 1; ++oz) {
+            int sx, sy, sz;
+            const int qx = wrap(cx + ox, nc[0], sx), qy = wrap(cy + oy, nc[1], sy),
+                      qz = wrap(cz + oz, nc[2], sz);
+            const int code = 9 * sx + 3 * sy + sz;
+            const Eigen::Vector3d xi = x[i] - shifts[code];  // x_j + shift − x_i = x_j − xi
+            const std::int64_t q = (static_cast<std::int64_t>(qx) * nc[1] + qy) * nc[2] + qz;
+            for (std::int64_t m = cstart[q]; m < cstart[q + 1]; ++m) {
+              const double dx = cxs[m] - xi[0], dy = cys[m] - xi[1], dz = czs[m] - xi[2];
+              if (dx * dx + dy * dy + dz * dz < rc2 && static_cast<std::size_t>(members[m]) != i)
+                emit(members[m], static_cast<std::uint8_t>(code));
+            }
+          }
+      return;
+    }
     for (int ox : offs[0])
       for (int oy : offs[1])
         for (int oz : offs[2]) {
@@ -62,30 +102,59 @@ void NeighborList::build(const std::vector<Eigen::Vector3d>& x, const Eigen::Vec
           for (std::int64_t m = cstart[q]; m < cstart[q + 1]; ++m) {
             const std::int32_t j = members[m];
             if (static_cast<std::size_t>(j) == i) continue;
-            if (min_image(x[j] - x[i], box).squaredNorm() < rc2) emit(j);
+            // Positions lie in [0, box), so the image along each axis is
+            // −1, 0 or +1 box: the code holds it, the shift is −box·n_k.
+            double d2 = 0;
+            int code = 0;
+            for (int k = 0; k < 3; ++k) {
+              const double raw = x[j][k] - x[i][k];
+              const double nk = std::nearbyint(raw * inv_box[k]);
+              const double dk = raw - box[k] * nk;
+              d2 += dk * dk;
+              code = 3 * code + 1 - static_cast<int>(nk);
+            }
+            if (d2 < rc2) emit(j, static_cast<std::uint8_t>(code));
           }
         }
   };
-  // Two passes (count, then fill) so the rows can be written in parallel.
+  // One pass per block into the block's own buffers (the search is the
+  // expensive part, so it is done once), then the blocks are joined in order.
   start.assign(n + 1, 0);
   const std::size_t nb = block_count(n);
+  std::vector<std::vector<std::int32_t>> block_nbr(nb);
+  std::vector<std::vector<std::uint8_t>> block_image(nb);
   parallel_blocks(nb, threads, [&](std::size_t b) {
     const std::size_t lo = b * kPackingBlock, hi = std::min(n, lo + kPackingBlock);
+    auto& bn = block_nbr[b];
+    auto& bi = block_image[b];
+    bn.reserve(16 * (hi - lo));
+    bi.reserve(16 * (hi - lo));
     for (std::size_t i = lo; i < hi; ++i) {
-      std::int64_t cnt = 0;
-      visit(i, [&](std::int32_t) { ++cnt; });
-      start[i + 1] = cnt;
+      const std::size_t before = bn.size();
+      visit(i, [&](std::int32_t j, std::uint8_t code) {
+        bn.push_back(j);
+        bi.push_back(code);
+      });
+      start[i + 1] = static_cast<std::int64_t>(bn.size() - before);
     }
   });
   std::partial_sum(start.begin(), start.end(), start.begin());
   nbr.resize(static_cast<std::size_t>(start[n]));
+  image.resize(nbr.size());
   parallel_blocks(nb, threads, [&](std::size_t b) {
-    const std::size_t lo = b * kPackingBlock, hi = std::min(n, lo + kPackingBlock);
-    for (std::size_t i = lo; i < hi; ++i) {
-      std::int64_t pos = start[i];
-      visit(i, [&](std::int32_t j) { nbr[pos++] = j; });
-    }
+    const std::int64_t at = start[b * kPackingBlock];
+    std::copy(block_nbr[b].begin(), block_nbr[b].end(), nbr.begin() + at);
+    std::copy(block_image[b].begin(), block_image[b].end(), image.begin() + at);
   });
+}
+
+std::array<Eigen::Vector3d, 27> image_shifts(const Eigen::Vector3d& box) {
+  std::array<Eigen::Vector3d, 27> s;
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b)
+      for (int c = 0; c < 3; ++c)
+        s[9 * a + 3 * b + c] = Eigen::Vector3d(a - 1, b - 1, c - 1).cwiseProduct(box);
+  return s;
 }
 
 namespace {

@@ -2,6 +2,7 @@
 /// Verlet neighbour lists for spheres in a periodic box, built with a cell
 /// list: O(N) time and memory per build.
 #include <Eigen/Core>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -15,6 +16,11 @@ namespace linkfem {
 struct NeighborList {
   std::vector<std::int64_t> start;  ///< N + 1 row offsets
   std::vector<std::int32_t> nbr;    ///< neighbour indices
+  /// Periodic image of each entry, as a code 0..26 of image_shifts(): at the
+  /// build, x_j + shift − x_i is the minimum-image difference. It stays the
+  /// right image until a particle has moved a quarter of the box, far beyond
+  /// the skin that triggers a rebuild, so the force loop needs no rounding.
+  std::vector<std::uint8_t> image;
   double cutoff = 0;                ///< build radius (length units of the positions)
 
   /// Build for positions `x` in the periodic box [0, box) (positions must be
@@ -23,6 +29,10 @@ struct NeighborList {
   void build(const std::vector<Eigen::Vector3d>& x, const Eigen::Vector3d& box, double cutoff,
              int threads);
 };
+
+/// The 27 image shifts (−1, 0, 1)·box per axis, indexed by the codes of
+/// NeighborList::image: code = 9 (sx + 1) + 3 (sy + 1) + (sz + 1).
+std::array<Eigen::Vector3d, 27> image_shifts(const Eigen::Vector3d& box);
 
 /// Minimum-image difference x_j - x_i in a periodic box (any distance).
 inline Eigen::Vector3d min_image(const Eigen::Vector3d& d, const Eigen::Vector3d& box) {

@@ -1,6 +1,7 @@
 #include "packing/soft_spheres.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "packing/parallel.hpp"
@@ -21,6 +22,18 @@ void SoftSpheres::rebuild() {
       if (x[i][k] >= box[k]) x[i][k] = 0;  // −tiny wrapped to exactly box
     }
   const double rmax = *std::max_element(r.begin(), r.end());
+  if (reorder_every > 0 && builds % reorder_every == 0) {
+    const std::vector<std::int32_t> order = morton_order(x, box, 2 * rmax + skin);
+    auto permute = [&](auto& a) {
+      std::remove_reference_t<decltype(a)> b(a.size());
+      for (std::size_t i = 0; i < n; ++i) b[i] = a[order[i]];
+      a.swap(b);
+    };
+    permute(x);
+    permute(r);
+    if (v.size() == n) permute(v);
+    if (f.size() == n) permute(f);
+  }
   list.build(x, box, 2 * rmax + skin, threads);
   x_at_build = x;
   ++builds;
@@ -32,12 +45,16 @@ void SoftSpheres::scale(double s) {
   rebuild();
 }
 
+namespace {
+/// List entries handled together by the force loop (a particle has about 11).
+constexpr int kChunk = 16;
+}  // namespace
+
 ForceSums compute_forces(SoftSpheres& s) {
   const std::size_t n = s.size();
   const std::size_t nb = block_count(n);
   std::vector<ForceSums> part(nb);
-  const Eigen::Vector3d box = s.box;
-  const Eigen::Vector3d inv_box = box.cwiseInverse();
+  const std::array<Eigen::Vector3d, 27> shift = image_shifts(s.box);
   parallel_blocks(nb, s.threads, [&](std::size_t b) {
     ForceSums acc;
     const std::size_t lo = b * kPackingBlock, hi = std::min(n, lo + kPackingBlock);
@@ -45,24 +62,43 @@ ForceSums compute_forces(SoftSpheres& s) {
       Eigen::Vector3d fi = Eigen::Vector3d::Zero();
       const Eigen::Vector3d xi = s.x[i];
       const double ri = s.r[i];
-      for (std::int64_t m = s.list.start[i]; m < s.list.start[i + 1]; ++m) {
-        const std::int32_t j = s.list.nbr[m];
-        Eigen::Vector3d d = s.x[j] - xi;
-        for (int k = 0; k < 3; ++k) d[k] -= box[k] * std::nearbyint(d[k] * inv_box[k]);
-        const double sig = ri + s.r[j];
-        const double d2 = d.squaredNorm();
-        if (d2 >= sig * sig) continue;
-        const double dist = std::sqrt(d2);
-        const double delta = sig - dist;
-        // Coincident centres have no direction; they are pushed apart by
-        // their other neighbours (a random start makes this vanishingly rare).
-        if (dist > 0) fi -= (delta / dist) * d;
-        if (static_cast<std::size_t>(j) > i) {  // pair sums once
-          acc.energy += 0.5 * delta * delta;
-          acc.virial += delta * dist;
-          acc.overlap_sum += delta;
-          acc.overlap_max = std::max(acc.overlap_max, delta);
-          ++acc.contacts;
+      // The list is taken in chunks: first the differences, roots and
+      // quotients of a whole chunk (loops without dependences between
+      // entries, so the compiler evaluates several square roots at once),
+      // then the sums in list order. It is branch-free: about half of the
+      // entries overlap, in no predictable order, and pairs apart contribute
+      // exact zeros, so the sums are those of the overlapping pairs alone.
+      for (std::int64_t m0 = s.list.start[i]; m0 < s.list.start[i + 1]; m0 += kChunk) {
+        const int len = static_cast<int>(std::min<std::int64_t>(kChunk, s.list.start[i + 1] - m0));
+        alignas(64) double dx[kChunk], dy[kChunk], dz[kChunk], sig[kChunk];
+        alignas(64) double dist[kChunk], delta[kChunk], c[kChunk];
+        for (int k = 0; k < len; ++k) {
+          const std::int32_t j = s.list.nbr[m0 + k];
+          const Eigen::Vector3d& sh = shift[s.list.image[m0 + k]];
+          dx[k] = s.x[j][0] + sh[0] - xi[0];
+          dy[k] = s.x[j][1] + sh[1] - xi[1];
+          dz[k] = s.x[j][2] + sh[2] - xi[2];
+          sig[k] = ri + s.r[j];
+        }
+        for (int k = 0; k < len; ++k) {
+          dist[k] = std::sqrt(dx[k] * dx[k] + dy[k] * dy[k] + dz[k] * dz[k]);
+          delta[k] = std::max(sig[k] - dist[k], 0.0);
+          // Coincident centres (d = 0) have no direction: the floor keeps c
+          // finite, so c·d = 0 and their other neighbours push them apart
+          // (a random start makes this vanishingly rare).
+          c[k] = delta[k] / std::max(dist[k], 1e-300);
+        }
+        for (int k = 0; k < len; ++k) {
+          fi[0] -= c[k] * dx[k];
+          fi[1] -= c[k] * dy[k];
+          fi[2] -= c[k] * dz[k];
+          // Pair sums once, from the lower index.
+          const double od = static_cast<std::size_t>(s.list.nbr[m0 + k]) > i ? delta[k] : 0.0;
+          acc.energy += 0.5 * od * delta[k];
+          acc.virial += od * dist[k];
+          acc.overlap_sum += od;
+          acc.overlap_max = std::max(acc.overlap_max, od);
+          acc.contacts += od > 0;
         }
       }
       s.f[i] = fi;

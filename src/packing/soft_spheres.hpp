@@ -23,12 +23,18 @@ struct SoftSpheres {
   double skin = 0.3;                              ///< Verlet skin (length)
   int threads = 1;                                ///< threads for the loops (no effect on results)
   std::int64_t builds = 0;                        ///< number of list builds so far
+  int reorder_every = 8;                          ///< renumber at every k-th build (0: never)
 
 
   std::size_t size() const { return x.size(); }
   /// φ = Σ (4/3)π r³ / V.
   double packing_fraction() const;
-  /// Wrap positions into [0, box) and rebuild the Verlet list.
+  /// Wrap positions into [0, box) and rebuild the Verlet list. Every few
+  /// builds the particles are first renumbered along a Morton curve: they
+  /// drift during the quench, and neighbours far apart in memory make the
+  /// force loop wait on memory (it ran 1.8x slower per particle at N = 1e5
+  /// than at 1e4 without this). The order is a function of the positions
+  /// alone, so results stay reproducible.
   void rebuild();
   /// Scale positions and box by s (affine compression s < 1, expansion s > 1)
   /// and rebuild the list.

@@ -117,9 +117,15 @@ TEST(PackingContacts, NeighborListMatchesBruteForce) {
       for (size_t j = 0; j < x.size(); ++j)
         if (i != j && min_image(x[j] - x[i], box).norm() < 1.0) ++brute;
     EXPECT_EQ(static_cast<std::int64_t>(nl.nbr.size()), brute) << side;
+    // Each entry's image code gives the minimum image without rounding.
+    const auto shift = image_shifts(box);
+    ASSERT_EQ(nl.image.size(), nl.nbr.size());
     for (size_t i = 0; i < x.size(); ++i)
-      for (auto m = nl.start[i]; m < nl.start[i + 1]; ++m)
-        EXPECT_LT(min_image(x[nl.nbr[m]] - x[i], box).norm(), 1.0);
+      for (auto m = nl.start[i]; m < nl.start[i + 1]; ++m) {
+        const Eigen::Vector3d d = min_image(x[nl.nbr[m]] - x[i], box);
+        EXPECT_LT(d.norm(), 1.0);
+        EXPECT_LT((x[nl.nbr[m]] + shift[nl.image[m]] - x[i] - d).norm(), 1e-12 * side);
+      }
   }
 }
 
