@@ -2,6 +2,7 @@
 
 #include <mpi.h>
 
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
@@ -9,6 +10,7 @@
 #include "elements/particle_link.hpp"
 #include "fem/assembler.hpp"
 #include "fem/linear_solver.hpp"
+#include "fem/nonfinite.hpp"
 
 namespace linkfem {
 
@@ -60,6 +62,20 @@ void affine_guess(const Model& m, int k, Vec x) {
   LF_PETSC(VecRestoreArray(x, &a));
 }
 
+/// "load case 4 (ε_yz = 1)", for messages.
+std::string load_case_name(int k) {
+  return "load case " + std::to_string(k + 1) + " (ε_" + voigt_name(k) + " = 1)";
+}
+
+/// Throws, naming the load case and the quantity, when a column of stresses
+/// holds NaN or ±inf.
+void check_stress_column(const Mat6& D, int k, const std::string& quantity) {
+  for (int i = 0; i < 6; ++i)
+    if (!std::isfinite(D(i, k)))
+      throw std::runtime_error("homogenization: " + load_case_name(k) + ": the macroscopic stress σ_" + voigt_name(i) +
+                               " from the " + quantity + " is " + value_word(D(i, k)));
+}
+
 }  // namespace
 
 HomogenizationResult homogenize(const Model& model, const std::function<void(const std::string&)>& progress) {
@@ -91,6 +107,12 @@ HomogenizationResult homogenize(const Model& model, HomogenizationOperators& ops
     res.matrix_nonzeros = info.nz_used;
     res.matrix_mallocs = info.mallocs;
   }
+  // A material's non-finite tangent would reach the solver as a failed
+  // factorisation that does not say where it came from.
+  if (const NonFiniteEntry bad = find_nonfinite(K); bad.found())
+    throw std::runtime_error("homogenization: the stiffness matrix holds " + value_word(bad.value) + " in the row of " +
+                             dof_description(model, bad.row, DofMeaning::Force) +
+                             " (a link material returned a non-finite tangent)");
   lap("assembly");
 
   // Affine bound (21) and the analytic estimate's Σ A L, from this rank's links.
@@ -135,20 +157,25 @@ HomogenizationResult homogenize(const Model& model, HomogenizationOperators& ops
     // skew part of H: it satisfies the constraints and (7), and leaves only the
     // fluctuations to the Krylov solver.
     affine_guess(model, k, x);
-    res.iterations[k] = solve_or_throw(ksp, b, x, "homogenization: the linear solve of load case " +
-                                                      std::to_string(k + 1));
+    res.iterations[k] = solve_or_throw(model, ksp, b, x, "homogenization: the linear solve of " + load_case_name(k));
     lap("solve");
     // Reactions on the E DOFs: the macroscopic stress × V (MODEL.md §2).
     LF_PETSC(MatMult(K, x, r));
     for (int i = 0; i < 6; ++i) res.D(i, k) = global_value(model, r, e0 + i) / model.volume;
+    check_stress_column(res.D, k, "reactions");
     // Love–Weber: σ = (1/V) Σ F ⊗ l over all links.
     Mat3 s = Mat3::Zero();
+    NonFiniteLinkFinder bad_link(model);
     asm_.for_each_link(x, [&](const LinkState& ls) {
       const auto& pl = ls.link->element->link();
       s += pl.facet_force(ls.stress) * (2.0 * pl.half_branch()).transpose();
+      bad_link.visit(ls);
     });
+    if (const std::string bad = bad_link.describe(); !bad.empty())
+      throw std::runtime_error("homogenization: " + load_case_name(k) + ": the link stress is not finite at " + bad);
     MPI_Allreduce(MPI_IN_PLACE, s.data(), 9, MPI_DOUBLE, MPI_SUM, model.comm);
     res.D_love_weber.col(k) = voigt(0.5 * (s + s.transpose()) / model.volume);
+    check_stress_column(res.D_love_weber, k, "Love–Weber average");
     lap("stress_recovery");
     report("load case " + std::to_string(k + 1) + "/6: " + std::to_string(res.iterations[k]) + " iterations");
   }

@@ -8,6 +8,7 @@
 #include "elements/particle_link.hpp"
 #include "fem/assembler.hpp"
 #include "fem/linear_solver.hpp"
+#include "fem/nonfinite.hpp"
 
 namespace linkfem {
 
@@ -77,6 +78,10 @@ KinematicHomogenizationResult homogenize_kinematic(const Model& model, double la
   PetscVec u = asm_.create_vector();
   LF_PETSC(VecZeroEntries(u));
   asm_.assemble(u, nullptr, K, TangentKind::Elastic);
+  if (const NonFiniteEntry bad = find_nonfinite(K); bad.found())
+    throw std::runtime_error("kinematic homogenization: the stiffness matrix holds " + value_word(bad.value) +
+                             " in the row of " + dof_description(model, bad.row, DofMeaning::Force) +
+                             " (a link material returned a non-finite tangent)");
 
   // Prescribed: all 6 DOFs of the boundary particles and the 6 macro strains
   // (which only move the images of boundary particles). No pinned particle:
@@ -119,13 +124,15 @@ KinematicHomogenizationResult homogenize_kinematic(const Model& model, double la
       LF_PETSC(VecRestoreArray(xp, &a));
     }
     prescribed_rhs(K, xp, cons, b);
-    res.iterations[k] = solve_or_throw(ksp, b, x, "kinematic homogenization: the linear solve of load case " +
-                                                      std::to_string(k + 1));
+    const std::string load_case = "load case " + std::to_string(k + 1) + " (ε_" + voigt_name(k) + " = 1)";
+    res.iterations[k] = solve_or_throw(model, ksp, b, x, "kinematic homogenization: the linear solve of " + load_case);
     // Love–Weber σ = (1/V) Σ F ⊗ l, all links and the inside ones; and the
     // boundary reactions of the inside links, Σ_boundary f ⊗ (x − x_c), equal
     // to the latter when the interior is in equilibrium.
     Mat3 s[3] = {Mat3::Zero(), Mat3::Zero(), Mat3::Zero()};  // all, inside, reactions
+    NonFiniteLinkFinder bad_link(model);
     asm_.for_each_link(x, [&](const LinkState& ls) {
+      bad_link.visit(ls);
       const auto& pl = ls.link->element->link();
       const Vec3 F = pl.facet_force(ls.stress);  // on j; i gets −F
       const Mat3 fl = F * (2.0 * pl.half_branch()).transpose();
@@ -136,6 +143,8 @@ KinematicHomogenizationResult homogenize_kinematic(const Model& model, double la
       if (boundary[nd[1]]) s[2] += F * (model.node_x[nd[1]] - centre).transpose();
       if (boundary[nd[0]]) s[2] -= F * (model.node_x[nd[0]] - centre).transpose();
     });
+    if (const std::string bad = bad_link.describe(); !bad.empty())
+      throw std::runtime_error("kinematic homogenization: " + load_case + ": the link stress is not finite at " + bad);
     for (auto& t : s) MPI_Allreduce(MPI_IN_PLACE, t.data(), 9, MPI_DOUBLE, MPI_SUM, model.comm);
     res.D.col(k) = voigt(0.5 * (s[0] + s[0].transpose()) / model.volume);
     res.D_open.col(k) = voigt(0.5 * (s[1] + s[1].transpose()) / model.volume);

@@ -4,10 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "elements/particle_link.hpp"
 #include "fem/linear_solver.hpp"
+#include "fem/nonfinite.hpp"
 
 namespace linkfem {
 
@@ -25,6 +27,12 @@ bool is_power_of_two_multiple(double lambda, double unit) {
   const double q = lambda / unit;
   return std::abs(q - std::round(q)) < 1e-9;
 }
+
+/// A state the residual cannot be evaluated at (or evaluates to NaN/inf): the
+/// callback marks a domain error, SNES stops the attempt, the driver cuts.
+struct OutsideDomain : std::domain_error {
+  using std::domain_error::domain_error;
+};
 
 }  // namespace
 
@@ -176,8 +184,15 @@ void QuasiStaticSolver::set_frame(const LoadFrame& f) {
 }
 
 void QuasiStaticSolver::residual(Vec x, Vec F) {
+  // A non-finite iterate (a NaN Newton update) is caught before any material
+  // sees it: a return mapping fed NaN need not even terminate.
+  if (const NonFiniteEntry bad = find_nonfinite(x); bad.found())
+    throw OutsideDomain("the solution (after the Newton update) is " +
+                        value_word(bad.value) + " at " + dof_description(model_, bad.row, DofMeaning::Displacement) +
+                        (bad.row / kDofsPerNode == model_.control_node ? " (load frame)" : ""));
   LF_PETSC(MatMult(M_, x, work_));
-  if (!assembler_->assemble(work_, fint_, nullptr, settings_.tangent)) throw std::domain_error("inadmissible");
+  if (!assembler_->assemble(work_, fint_, nullptr, settings_.tangent))
+    throw OutsideDomain("a link material reported an inadmissible state");
   LF_PETSC(MatMultTranspose(M_, fint_, F));
   PetscScalar* f;
   const PetscScalar *xa, *xb;
@@ -197,6 +212,19 @@ void QuasiStaticSolver::residual(Vec x, Vec F) {
   LF_PETSC(VecRestoreArrayRead(xbar_, &xb));
   LF_PETSC(VecRestoreArrayRead(x, &xa));
   LF_PETSC(VecRestoreArray(F, &f));
+  const std::string bad = nonfinite_residual(x, F);
+  if (!bad.empty()) throw OutsideDomain(bad);
+}
+
+std::string QuasiStaticSolver::nonfinite_residual(Vec x, Vec F) {
+  const NonFiniteEntry bad = find_nonfinite(F);
+  if (!bad.found()) return "";
+  // Name the source when it is a link (the usual one: a material's stress);
+  // otherwise the residual row.
+  const std::string link = nonfinite_link_stress(*assembler_, work_);
+  if (!link.empty()) return "the residual is not finite: link stress of " + link;
+  return "the residual is " + value_word(bad.value) + " at " + dof_description(model_, bad.row, DofMeaning::Force) +
+         (bad.row / kDofsPerNode == model_.control_node ? " (load frame)" : "");
 }
 
 void QuasiStaticSolver::jacobian(Vec x, Mat J, Mat P) {
@@ -236,7 +264,10 @@ PetscErrorCode QuasiStaticSolver::form_function(SNES snes, Vec x, Vec F, void* c
   auto* self = static_cast<QuasiStaticSolver*>(ctx);
   try {
     self->residual(x, F);
-  } catch (const std::domain_error&) {
+  } catch (const OutsideDomain& e) {
+    // Every rank gets here together: the checks behind OutsideDomain agree
+    // across ranks. SNES ends the attempt (SNES_DIVERGED_FUNCTION_DOMAIN).
+    self->fault_ = e.what();
     PetscCall(SNESSetFunctionDomainError(snes));
   } catch (const std::exception& e) {
     SETERRQ(self->model_.comm, PETSC_ERR_LIB, "%s", e.what());
@@ -244,14 +275,36 @@ PetscErrorCode QuasiStaticSolver::form_function(SNES snes, Vec x, Vec F, void* c
   return 0;
 }
 
-PetscErrorCode QuasiStaticSolver::form_jacobian(SNES, Vec x, Mat J, Mat P, void* ctx) {
+PetscErrorCode QuasiStaticSolver::form_jacobian(SNES snes, Vec x, Mat J, Mat P, void* ctx) {
   auto* self = static_cast<QuasiStaticSolver*>(ctx);
   try {
     self->jacobian(x, J, P);
+    // A NaN tangent would only show as a failed factorisation; say where it is.
+    if (const NonFiniteEntry bad = find_nonfinite(J); bad.found()) {
+      self->fault_ = "the tangent (Jacobian) holds " +
+                     value_word(bad.value) + " in the row of " +
+                     dof_description(self->model_, bad.row, DofMeaning::Force) +
+                     " (a link material returned a non-finite tangent)";
+      PetscCall(SNESSetJacobianDomainError(snes));
+    }
   } catch (const std::exception& e) {
     SETERRQ(self->model_.comm, PETSC_ERR_LIB, "%s", e.what());
   }
   return 0;
+}
+
+std::string QuasiStaticSolver::rejection_reason(SNESConvergedReason reason, PetscInt its) const {
+  std::string why = std::string(SNESConvergedReasons[reason]) + " after " + std::to_string(its) +
+                    " Newton iteration" + (its == 1 ? "" : "s");
+  if (reason == SNES_DIVERGED_LINEAR_SOLVE) {
+    KSP ksp;
+    KSPConvergedReason kr;
+    LF_PETSC(SNESGetKSP(snes_, &ksp));
+    LF_PETSC(KSPGetConvergedReason(ksp, &kr));
+    why += ", linear solver " + std::string(KSPConvergedReasons[kr]);
+  }
+  if (!fault_.empty()) why += ": " + fault_;
+  return why;
 }
 
 StepResult QuasiStaticSolver::evaluate_state(Vec u) {
@@ -390,6 +443,7 @@ QuasiStaticOutcome QuasiStaticSolver::run(const std::vector<LoadSegment>& segmen
         LF_PETSC(VecCopy(x_, xbar_));
       }
       history_.rollback();
+      fault_.clear();
       LF_PETSC(SNESSolve(snes_, nullptr, x_));
       SNESConvergedReason reason;
       LF_PETSC(SNESGetConvergedReason(snes_, &reason));
@@ -430,8 +484,20 @@ QuasiStaticOutcome QuasiStaticSolver::run(const std::vector<LoadSegment>& segmen
         ++cuts;
         easy = 0;
         double& f = dissipation_ ? tau_factor : factor;
+        const std::string why = reason <= 0 ? rejection_reason(reason, its)
+                                : forced    ? std::string("forced (force_cut_step)")
+                                            : std::string("spurious solution of the dissipation constraint");
         f *= 0.5;
-        if (f < settings_.control.min_factor * (1 - 1e-12)) {
+        const bool too_small = f < settings_.control.min_factor * (1 - 1e-12);
+        if (notice_ && (!too_small || dissipation_)) {
+          char size[64];
+          std::snprintf(size, sizeof size, "%.6g", f);
+          notice_("cut: step " + std::to_string(step + 1) + " rejected (" + why + "); " +
+                  (too_small ? std::string("dissipation control ends, back to the driven strain")
+                             : "retrying with " + std::string(size) +
+                                   (dissipation_ ? " x the energy increment" : " x the nominal increment")));
+        }
+        if (too_small) {
           if (dissipation_) {
             // Dissipation control cannot go on (e.g. nothing left to release):
             // back to the driven strain from here.
@@ -444,8 +510,8 @@ QuasiStaticOutcome QuasiStaticSolver::run(const std::vector<LoadSegment>& segmen
           }
           if (message)
             *message = "step " + std::to_string(step + 1) + " of load segment " + std::to_string(si + 1) +
-                       " (line " + std::to_string(seg.loc.line) + ") did not converge (" +
-                       SNESConvergedReasons[reason] + ") even with the minimum step " +
+                       " (line " + std::to_string(seg.loc.line) + ") did not converge (" + why +
+                       ") even with the minimum step " +
                        std::to_string(settings_.control.min_factor) + " x the nominal increment";
           return QuasiStaticOutcome::StepTooSmall;
         }

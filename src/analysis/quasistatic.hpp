@@ -15,6 +15,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "analysis/load_frame.hpp"
@@ -121,6 +122,10 @@ class QuasiStaticSolver {
                const std::vector<double>& history);
   /// Description of the SNES/KSP/PC in use.
   std::string solver_description() const;
+  /// Where run() reports each rejected attempt of a step (the SNES and KSP
+  /// reasons in words, and what was not finite, if anything), one line each,
+  /// on all ranks. Unset: silent.
+  void set_notice(std::function<void(const std::string&)> notice) { notice_ = std::move(notice); }
 
  private:
   static PetscErrorCode form_function(SNES, Vec x, Vec F, void* ctx);
@@ -131,6 +136,8 @@ class QuasiStaticSolver {
   Vec6 control_values(Vec v) const;  // the 6 control-node entries, on all ranks
   void set_control_values(Vec v, const Vec6& e, const std::vector<int>& which);
   StepResult evaluate_state(Vec u);
+  std::string nonfinite_residual(Vec x, Vec F);
+  std::string rejection_reason(SNESConvergedReason reason, PetscInt its) const;
 
   const Model& model_;
   QuasiStaticSettings settings_;
@@ -151,6 +158,10 @@ class QuasiStaticSolver {
   bool kr_ready_ = false;
   QuasiStaticProgress progress_;  // after the last committed step
   bool resume_ = false;           // run() starts from progress_ (restore())
+  // What the callbacks found wrong in the current attempt (NaN/inf, an
+  // inadmissible state): set inside SNESSolve, read when the attempt fails.
+  std::string fault_;
+  std::function<void(const std::string&)> notice_;
 };
 
 }  // namespace linkfem

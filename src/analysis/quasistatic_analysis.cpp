@@ -134,6 +134,13 @@ class QuasiStaticRunner : public AnalysisRunner {
     settings_.stabilization = stabilization_from_options();
     const SignalGuard signals;
     QuasiStaticSolver solver(ctx.model, settings_);
+    // Rejected attempts (with the SNES/KSP reasons in words, or what was not
+    // finite) go into the step table as they happen.
+    solver.set_notice([&](const std::string& line) {
+      if (!ctx.root) return;
+      std::printf("%s\n", line.c_str());
+      std::fflush(stdout);
+    });
     const std::filesystem::path out(ctx.output_dir);
     // Restart (linkfem DECK --restart FILE.h5): the state of the checkpointed
     // step, read before this run writes its own checkpoint.

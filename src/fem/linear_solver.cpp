@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <stdexcept>
+
+#include "fem/nonfinite.hpp"
 
 namespace linkfem {
 
@@ -38,15 +41,26 @@ void prescribed_rhs(Mat K, Vec xbar, const Constraints& c, Vec b) {
   LF_PETSC(VecRestoreArray(b, &bb));
 }
 
-int solve_or_throw(KSP ksp, Vec b, Vec x, const std::string& what) {
+int solve_or_throw(const Model& m, KSP ksp, Vec b, Vec x, const std::string& what) {
+  // A non-finite right-hand side (a NaN tangent, an overflow) would make the
+  // Krylov solver fail with a reason that does not say where the NaN came from.
+  const NonFiniteEntry bad_b = find_nonfinite(b);
+  if (bad_b.found())
+    throw std::runtime_error(what + ": the right-hand side is not finite (" + value_word(bad_b.value) + " at " +
+                             dof_description(m, bad_b.row, DofMeaning::Force) + ")");
   LF_PETSC(KSPSolve(ksp, b, x));
   KSPConvergedReason reason;
   LF_PETSC(KSPGetConvergedReason(ksp, &reason));
   PetscInt its;
   LF_PETSC(KSPGetIterationNumber(ksp, &its));
+  const NonFiniteEntry bad_x = find_nonfinite(x);
+  const std::string where =
+      bad_x.found() ? value_word(bad_x.value) + " at " + dof_description(m, bad_x.row, DofMeaning::Displacement) : "";
   if (reason <= 0)
     throw std::runtime_error(what + " did not converge (" + KSPConvergedReasons[reason] + " after " +
-                             std::to_string(its) + " iterations)");
+                             std::to_string(its) + " iterations)" +
+                             (bad_x.found() ? "; the solution is not finite (" + where + ")" : ""));
+  if (bad_x.found()) throw std::runtime_error(what + ": the solution is not finite (" + where + ")");
   return int(its);
 }
 

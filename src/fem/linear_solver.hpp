@@ -25,8 +25,10 @@ Constraints make_constraints(const Model& m, const std::vector<int>& prescribed_
 void prescribed_rhs(Mat K, Vec xbar, const Constraints& c, Vec b);
 
 /// KSPSolve that throws (naming `what`, the reason in words and the iteration
-/// count) unless it converged; returns the iteration count.
-int solve_or_throw(KSP ksp, Vec b, Vec x, const std::string& what);
+/// count) unless it converged, and also when the right-hand side or the
+/// solution holds NaN or ±inf (naming the quantity and the DOF of the model's
+/// layout); returns the iteration count. Collective.
+int solve_or_throw(const Model& m, KSP ksp, Vec b, Vec x, const std::string& what);
 
 /// K with the prescribed rows and columns replaced by diagonal·I.
 PetscMat constrained_copy(Mat K, const Constraints& c);
