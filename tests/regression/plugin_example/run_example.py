@@ -11,6 +11,9 @@ Checks (each can fail):
     a. with mu = 0 the plug-in gives the same steps.csv as the compiled-in
        LinkDamagePlastic with tanphi = 0 (the same law, MODEL.md §5);
     b. friction (mu 0.4) adds shear strength, and adds more under more confinement;
+    c. quantitatively, on a simple cubic cell where every link's state is known in
+       closed form: the plateau shear stress is g (c0 + mu k_N e), g = A/L^2, so
+       d tau / d |S_xx| = mu exactly (see the comment at 3c);
  4. the walk-through of docs/writing-a-material.md builds and runs as written.
 usage: run_example.py BUILD_DIR SOURCE_DIR WORK_DIR CMAKE
 """
@@ -157,6 +160,61 @@ if not 0 < gain[P1] < gain[P2]:
     failures.append("the friction gain of shear strength does not grow with confinement: %s" % gain)
 if not tau[(0.4, P2)][1] > tau[(0.4, P1)][1] > 0:
     failures.append("the mean pressure does not follow the confining strain")
+
+
+# 3c. Quantitative: a 5 x 5 x 5 simple cubic cell (spacing L = 2R, links to the
+#     6 nearest neighbours only at I_R = 1.05; 5^3 has no zero-energy mode).
+#     Driven strains E_xx = E_yy = -e, E_zz = 0, then engineering shear
+#     gamma_xy. By the lattice's symmetry the particles do not rotate and the
+#     strain is affine, so every x- and y-link has eps_N = -e, sigma_N = -k_N e
+#     (no damage in compression) and, once yielded, shear stress
+#     c = c0 + mu k_N e; z-links carry nothing. Love-Weber per particle
+#     (volume L^3, one x- and one y-link of area A and length L) gives
+#     S_xx = -g k_N e and S_xy = g c with g = A / L^2, hence
+#         S_xy(plateau) = g c0 + mu |S_xx|:
+#     the slope of the plateau against |S_xx| is mu, and its intercept g c0
+#     equals what mu = 0 gives. Neither number depends on how A is chosen.
+n_sc, L_sc = 5, 2.0
+cubic = os.path.join(work, "simple_cubic_5.txt")
+with open(cubic, "w") as f:
+    f.write("# cell %g %g %g\n" % ((n_sc * L_sc,) * 3))
+    for i in range(n_sc):
+        for j in range(n_sc):
+            for k in range(n_sc):
+                f.write("%g %g %g 1\n" % ((i + 0.5) * L_sc, (j + 0.5) * L_sc, (k + 0.5) * L_sc))
+
+
+def cubic_plateau(name, mu, e):
+    deck = os.path.join(work, name + ".in")
+    with open(deck, "w") as f:
+        f.write('Plugin "libmohr_coulomb.so"\n')
+        f.write("Analysis quasistatic vtk_every -1\n")
+        f.write('Packing file "%s"\n' % cubic)
+        f.write("Links ratio 1.05 material 1\n")
+        f.write("Material 1 MohrCoulombDamage %s mu %g\n" % (common, mu))
+        f.write("Load strain strain %g %g 0 0 0 0 steps 2\n" % (-e, -e))
+        # yield at gamma = 2 c / k_S <= 2.6e-3 here; 6e-3 is well on the plateau
+        f.write("Load strain strain %g %g 0 0 0 6e-3 steps 12\n" % (-e, -e))
+    out = os.path.join(work, "out_" + name)
+    run([exe, deck, "-o", out], env=dict(os.environ, LINKFEM_PLUGIN_PATH=plugin_build))
+    with open(os.path.join(out, "steps.csv")) as f:
+        last = list(csv.DictReader(f))[-1]
+    return abs(float(last["S_xy"])), abs(float(last["S_xx"]))
+
+
+mu_sc = 0.4
+(t1, p1), (t2, p2) = (cubic_plateau("sc_p%g" % e, mu_sc, e) for e in (1e-4, 3e-4))
+t0, _ = cubic_plateau("sc_mu0", 0.0, 1e-4)
+slope = (t2 - t1) / (p2 - p1)
+g = p1 / (1.0 * 1e-4)  # |S_xx| = g k_N e with k_N = 1
+print("3c: simple cubic plateau S_xy = %.6e, %.6e at |S_xx| = %.6e, %.6e: slope %.9f (mu %g)"
+      % (t1, t2, p1, p2, slope, mu_sc))
+print("3c: intercept %.6e, mu = 0 plateau %.6e, g c0 = %.6e" % (t1 - mu_sc * p1, t0, g * 2e-4))
+if not abs(slope - mu_sc) <= 1e-6 * mu_sc:
+    failures.append("cell-level friction slope %.9f differs from mu = %g" % (slope, mu_sc))
+for label, value in (("intercept", t1 - mu_sc * p1), ("mu = 0 plateau", t0)):
+    if not abs(value - g * 2e-4) <= 1e-6 * g * 2e-4:
+        failures.append("%s %.6e differs from g c0 = %.6e" % (label, value, g * 2e-4))
 
 for f in failures:
     print("FAIL:", f)
