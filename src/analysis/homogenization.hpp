@@ -26,6 +26,9 @@ struct HomogenizationResult {
   double matrix_mallocs = 0;          ///< mallocs during assembly: 0 = exact preallocation
   std::string solver;
   std::map<std::string, double> timings;
+  /// Peak resident memory (MiB): "peak_rss_max_rank", "peak_rss_sum", "ranks";
+  /// filled by the analysis at the end of the run.
+  std::map<std::string, double> memory;
 };
 
 /// Collective. Throws std::runtime_error if a solve does not converge.

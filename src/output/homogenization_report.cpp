@@ -52,6 +52,9 @@ void write_homogenization_json(const std::string& path, const Model& m, const Ho
   j.begin_object("timings");
   for (const auto& [phase, t] : r.timings) j.value(phase, t);
   j.end_object();
+  j.begin_object("memory");
+  for (const auto& [what, mb] : r.memory) j.value(what, mb);
+  j.end_object();
   j.end_object();
   write_file_atomic(path, j.str());
 }
@@ -108,6 +111,11 @@ std::string homogenization_summary(const Model& m, const ModelInput& in, const H
     o << buf;
   }
   o << "\n";
+  if (r.memory.count("peak_rss_max_rank")) {
+    std::snprintf(buf, sizeof buf, "  peak memory    %.1f MiB on the largest rank, %.1f MiB on %g rank(s)\n",
+                  r.memory.at("peak_rss_max_rank"), r.memory.at("peak_rss_sum"), r.memory.at("ranks"));
+    o << buf;
+  }
   return o.str();
 }
 

@@ -51,6 +51,13 @@ def main():
         if not err < TOL:
             print("FAIL: D_e differs from the serial result")
             ok = False
+        # Memory is reported for every rank: the reduction saw np ranks, and
+        # the sum of their peaks lies between the largest and np times it.
+        mem = res["memory"]
+        if not (mem["ranks"] == np_ and 0 < mem["peak_rss_max_rank"] <= mem["peak_rss_sum"]
+                <= np_ * mem["peak_rss_max_rank"] * (1 + 1e-12)):
+            print(f"FAIL: implausible memory report on {np_} ranks: {mem}")
+            ok = False
     sys.exit(0 if ok else 1)
 
 
