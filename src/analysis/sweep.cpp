@@ -227,7 +227,22 @@ SweepSummary run_sweep(const SweepOptions& opt, MPI_Comm comm) {
         const double tr = MPI_Wtime();
         set_elastic_links(model, opt.kn, opt.kn * a);
         if (!ops || !opt.reuse) ops.emplace(model, opt.reuse);
-        HomogenizationResult res = homogenize(model, *ops);
+        HomogenizationResult res;
+        try {
+          res = homogenize(model, *ops);
+        } catch (const PetscFailure&) {
+          throw;
+        } catch (const std::runtime_error& e) {
+          // A solve that does not converge (or a non-finite result) costs its row,
+          // not the sweep. No row is written, so a re-run (e.g. with other solver
+          // options) tries it again. Thrown on every rank alike (collective checks).
+          char run[64];
+          std::snprintf(run, sizeof run, " k_S/k_N=%g: ", a);
+          say(std::string("sweep: skipped ") + what + run + e.what());
+          ++sum.skipped;
+          ops.reset();  // a set-up that failed half-way is nothing to build on
+          continue;
+        }
         // The packing and the model are made once and shared by the rows that use them.
         res.timings["packing"] = (k == 0 && generated) ? t_packing : 0.0;
         res.timings["model_setup"] = k == 0 ? t_model : 0.0;
@@ -268,7 +283,7 @@ void apply_sweep_petsc_options(SweepOptions& opt) {
 
 std::string sweep_summary_line(const SweepSummary& s, const std::string& csv) {
   char b[1024];
-  std::snprintf(b, sizeof b, "sweep: %ld runs: %ld computed, %ld already in %s, %ld skipped (impossible); %.1f s",
+  std::snprintf(b, sizeof b, "sweep: %ld runs: %ld computed, %ld already in %s, %ld skipped (impossible or failed); %.1f s",
                 s.total, s.done, s.resumed, csv.c_str(), s.skipped, s.wall_s);
   return b;
 }

@@ -36,7 +36,7 @@ struct SweepSummary {
   long total = 0;      ///< combinations requested
   long done = 0;       ///< computed in this call
   long resumed = 0;    ///< found in the CSV already
-  long skipped = 0;    ///< impossible combinations (cell too small for I_R, no links)
+  long skipped = 0;    ///< impossible (cell too small for I_R, no links) or failed (solver) runs
   double wall_s = 0;
 };
 
@@ -51,7 +51,7 @@ std::string default_cache_dir(const std::string& csv);
 /// -linkfem_count_modes (read by homogenize()) unless that option is given.
 void apply_sweep_petsc_options(SweepOptions& opt);
 
-/// "sweep: 4 runs: 4 computed, 0 already in s.csv, 0 skipped (impossible); 1.2 s"
+/// "sweep: 4 runs: 4 computed, 0 already in s.csv, 0 skipped (impossible or failed); 1.2 s"
 std::string sweep_summary_line(const SweepSummary& s, const std::string& csv);
 
 }  // namespace linkfem

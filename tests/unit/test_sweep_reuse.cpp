@@ -2,7 +2,8 @@
 // model (src/analysis/homogenization_operators.hpp): every result equals a
 // homogenization of a model built afresh with that material, for the direct
 // solver and for GAMG; MUMPS's symbolic factorisation is done once per model;
-// a sweep with reuse writes the rows of a sweep without it.
+// a sweep with reuse writes the rows of a sweep without it; a run whose solve
+// fails is skipped, not fatal.
 #include <gtest/gtest.h>
 #include <petscsys.h>
 
@@ -166,6 +167,32 @@ TEST(SweepReuse, ASweepWithReuseWritesTheRowsOfASweepWithout) {
         }
       EXPECT_NEAR(x, y, 1e-10 * scale) << "row " << r << " column " << h;
     }
+}
+
+TEST(SweepReuse, ARunWhoseSolveFailsCostsItsRowNotTheSweep) {
+  const auto dir = std::filesystem::temp_directory_path() / "linkfem_test_sweep_fail";
+  std::filesystem::remove_all(dir);
+  SweepOptions o;
+  o.packing_files = {kPacking};
+  o.ratios = {1.3};
+  o.ksr = {0.1, 1.0};
+  o.csv = (dir / "s.csv").string();
+  std::vector<std::string> said;
+  o.progress = [&](const std::string& s) { said.push_back(s); };
+  {
+    // Two unpreconditioned CG iterations cannot reach rtol 1e-12.
+    ScopedOption none("-pc_type", "none"), few("-ksp_max_it", "2");
+    const SweepSummary s = run_sweep(o, PETSC_COMM_WORLD);
+    EXPECT_EQ(s.done, 0);
+    EXPECT_EQ(s.skipped, 2);
+  }
+  ASSERT_FALSE(said.empty());
+  EXPECT_NE(said.front().find("skipped N=100 seed=1 I_R=1.3 k_S/k_N=0.1: "), std::string::npos) << said.front();
+  EXPECT_NE(said.front().find("did not converge"), std::string::npos) << said.front();
+  // Nothing was written for them: a re-run with a working solver computes both.
+  const SweepSummary again = run_sweep(o, PETSC_COMM_WORLD);
+  EXPECT_EQ(again.done, 2);
+  EXPECT_EQ(again.resumed, 0);
 }
 
 int main(int argc, char** argv) {
