@@ -52,7 +52,7 @@ class HomogenizationOperators {
   bool reuse_;
   HistoryStore history_;  // elastic links keep none; the assembler wants one
   Assembler assembler_;
-  PetscVec u_;            // zero: the tangent at the reference state
+  PetscVec u_;  // zero: the tangent at the reference state
   PetscMat K_, Kp_, Kc_, P_;
   PetscKSP ksp_;
   Constraints cons_;

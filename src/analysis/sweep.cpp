@@ -1,14 +1,13 @@
 #include "analysis/sweep.hpp"
 
+#include <petscsys.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
-
-#include <petscsys.h>
-
-#include <optional>
 
 #include "analysis/homogenization.hpp"
 #include "analysis/homogenization_operators.hpp"

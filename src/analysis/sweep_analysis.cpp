@@ -43,14 +43,20 @@ class SweepRunner : public AnalysisRunner {
 };
 
 std::unique_ptr<AnalysisRunner> prepare(const ModelInput& in) {
-  return std::make_unique<SweepRunner>(sweep_options_from_deck(in.analysis_params, in.analysis_records, in.deck_dir));
+  return std::make_unique<SweepRunner>(
+      sweep_options_from_deck(in.analysis_params, in.analysis_records, in.deck_dir));
 }
 
 }  // namespace
 
-LINKFEM_REGISTER_ANALYSIS(sweep, {"sweep", sweep_analysis_params, {"Sweep"}, prepare,
-                                  "micro-macro sweep (as linkfem sweep): records 'Sweep n|seeds|packings|ratio|ksr "
-                                  "VALUES...' -> one CSV row per run",
-                                  "built-in", false});
+LINKFEM_REGISTER_ANALYSIS(sweep,
+                          {"sweep",
+                           sweep_analysis_params,
+                           {"Sweep"},
+                           prepare,
+                           "micro-macro sweep (as linkfem sweep): records 'Sweep n|seeds|packings|ratio|ksr "
+                           "VALUES...' -> one CSV row per run",
+                           "built-in",
+                           false});
 
 }  // namespace linkfem

@@ -19,14 +19,19 @@ const std::vector<std::string> kListKeys = {"n", "seeds", "packings", "ratio", "
 /// "number 1.5", "word 'x'", "string \"a.txt\"": what a message says was found.
 std::string found(const Token& t) {
   switch (t.kind) {
-    case Token::Kind::Number: return "number " + t.text;
-    case Token::Kind::String: return "string \"" + t.text + "\"";
-    case Token::Kind::Word: break;
+    case Token::Kind::Number:
+      return "number " + t.text;
+    case Token::Kind::String:
+      return "string \"" + t.text + "\"";
+    case Token::Kind::Word:
+      break;
   }
   return "word '" + t.text + "'";
 }
 
-[[noreturn]] void fail(const SourceLoc& at, const std::string& msg) { throw InputError(at, "Sweep: " + msg); }
+[[noreturn]] void fail(const SourceLoc& at, const std::string& msg) {
+  throw InputError(at, "Sweep: " + msg);
+}
 
 bool names_non_finite(const Token& t) {
   std::string s = t.text;
@@ -35,7 +40,7 @@ bool names_non_finite(const Token& t) {
 }
 
 struct List {
-  SourceLoc key;                      ///< where the key was written
+  SourceLoc key;  ///< where the key was written
   std::vector<const Token*> values;
 };
 
@@ -44,8 +49,9 @@ std::map<std::string, List> read_lists(const std::vector<Record>& records) {
   std::map<std::string, List> lists;
   for (const Record& rec : records) {
     if (rec.args.empty())
-      fail(rec.loc(), "expected a key and its values, e.g. 'Sweep ratio 1.05 1.3' (keys: n, seeds, packings, "
-                      "ratio, ksr)");
+      fail(rec.loc(),
+           "expected a key and its values, e.g. 'Sweep ratio 1.05 1.3' (keys: n, seeds, packings, "
+           "ratio, ksr)");
     size_t p = 0;
     while (p < rec.args.size()) {
       const Token& key = rec.args[p++];
@@ -59,7 +65,8 @@ std::map<std::string, List> read_lists(const std::vector<Record>& records) {
       List& l = lists[key.text];
       l.key = key.loc;
       // Values run to the next word (the next key); "nan" and "inf" lex as words.
-      while (p < rec.args.size() && (rec.args[p].kind != Token::Kind::Word || names_non_finite(rec.args[p]))) {
+      while (p < rec.args.size() &&
+             (rec.args[p].kind != Token::Kind::Word || names_non_finite(rec.args[p]))) {
         if (names_non_finite(rec.args[p]))
           fail(rec.args[p].loc, "key '" + key.text + "' expects finite numbers, got " + found(rec.args[p]));
         l.values.push_back(&rec.args[p++]);
@@ -95,7 +102,8 @@ ParamSpec sweep_analysis_params() {
       .text("sweep.csv");
   s.real("kn", "k_N (the CSV's stresses and E are in its unit)").positive().value(1.0);
   s.real("radius", "particle radius R of generated packings").positive().value(1.0);
-  s.string("cache", "folder for generated packings, relative to the output folder (default: CSV's folder/packings)");
+  s.string("cache",
+           "folder for generated packings, relative to the output folder (default: CSV's folder/packings)");
   s.integer("threads", "packing generator threads (0: all)").min(0).max(4096).value(0);
   s.flag("count_modes", "count zero-energy modes in every run (slow)");
   s.check([](const ParamValues& v) {
@@ -119,17 +127,21 @@ SweepOptions sweep_options_from_deck(const ParamValues& analysis, const std::vec
   // 2^53: every integer up to it is a double; the generator wants n >= 16.
   constexpr double kMaxInt = 9007199254740992.0;
   if (given("n"))
-    for (double n : numbers("n", lists.at("n"), true, [](double x) { return x >= 16 && x <= 1e9; },
-                            ">= 16 (the generator's minimum) and <= 1000000000"))
+    for (double n : numbers(
+             "n", lists.at("n"), true, [](double x) { return x >= 16 && x <= 1e9; },
+             ">= 16 (the generator's minimum) and <= 1000000000"))
       o.n.push_back(std::int64_t(n));
   if (given("seeds"))
-    for (double s : numbers("seeds", lists.at("seeds"), true, [&](double x) { return x >= 0 && x <= kMaxInt; },
-                            ">= 0 and <= 2^53"))
+    for (double s : numbers(
+             "seeds", lists.at("seeds"), true, [&](double x) { return x >= 0 && x <= kMaxInt; },
+             ">= 0 and <= 2^53"))
       o.seeds.push_back(std::uint64_t(s));
   if (given("ratio"))
-    o.ratios = numbers("ratio", lists.at("ratio"), false, [](double x) { return x >= 1; }, ">= 1 (I_R: L <= 2*I_R*R)");
+    o.ratios = numbers(
+        "ratio", lists.at("ratio"), false, [](double x) { return x >= 1; }, ">= 1 (I_R: L <= 2*I_R*R)");
   if (given("ksr"))
-    o.ksr = numbers("ksr", lists.at("ksr"), false, [](double x) { return x > 0; }, "> 0");
+    o.ksr = numbers(
+        "ksr", lists.at("ksr"), false, [](double x) { return x > 0; }, "> 0");
   if (given("packings")) {
     const List& l = lists.at("packings");
     for (const char* k : {"n", "seeds"})
@@ -150,10 +162,12 @@ SweepOptions sweep_options_from_deck(const ParamValues& analysis, const std::vec
          has_n ? "'n' needs 'seeds' (the generator seeds, e.g. 'seeds 1 2 3')"
                : "'seeds' needs 'n' (the particle counts, e.g. 'n 200 400')");
   } else if (!given("n")) {
-    throw analysis.error("", "no packings: expected 'Sweep n N1 N2 ... seeds S1 S2 ...' or "
-                             "'Sweep packings \"FILE\" ...'");
+    throw analysis.error("",
+                         "no packings: expected 'Sweep n N1 N2 ... seeds S1 S2 ...' or "
+                         "'Sweep packings \"FILE\" ...'");
   }
-  if (!given("ratio")) throw analysis.error("", "expected 'Sweep ratio R1 R2 ...' (the interaction ratios I_R)");
+  if (!given("ratio"))
+    throw analysis.error("", "expected 'Sweep ratio R1 R2 ...' (the interaction ratios I_R)");
   if (!given("ksr")) throw analysis.error("", "expected 'Sweep ksr A1 A2 ...' (the k_S/k_N values)");
   return o;
 }

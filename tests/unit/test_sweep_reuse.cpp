@@ -34,7 +34,9 @@ const std::vector<double> kRatios = {0.05, 30.0, 0.3, 3.0};
 /// Sets a PETSc option for the life of the object.
 struct ScopedOption {
   std::string name;
-  ScopedOption(const std::string& n, const std::string& v) : name(n) { PetscOptionsSetValue(nullptr, n.c_str(), v.c_str()); }
+  ScopedOption(const std::string& n, const std::string& v) : name(n) {
+    PetscOptionsSetValue(nullptr, n.c_str(), v.c_str());
+  }
   ~ScopedOption() { PetscOptionsClearValue(nullptr, name.c_str()); }
 };
 
@@ -42,7 +44,8 @@ void expect_same(const HomogenizationResult& a, const HomogenizationResult& b, c
                  double tol) {
   const double scale = b.D.cwiseAbs().maxCoeff();
   for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 6; ++j) EXPECT_NEAR(a.D(i, j), b.D(i, j), tol * scale) << what << " D" << i + 1 << j + 1;
+    for (int j = 0; j < 6; ++j)
+      EXPECT_NEAR(a.D(i, j), b.D(i, j), tol * scale) << what << " D" << i + 1 << j + 1;
   EXPECT_NEAR(a.constants.E_avg, b.constants.E_avg, tol * std::abs(b.constants.E_avg)) << what;
   EXPECT_NEAR(a.constants.nu_avg, b.constants.nu_avg, tol * std::abs(b.constants.nu_avg)) << what;
   for (int i = 0; i < 3; ++i) {
@@ -62,7 +65,8 @@ void check_reuse_against_fresh(double ratio, const std::string& solver, double t
     set_elastic_links(m, 2.0, 2.0 * a);
     const HomogenizationResult reused = homogenize(m, ops);
     EXPECT_NE(reused.solver.find(solver), std::string::npos) << reused.solver;
-    const Model fresh_model = build_model(elastic_model_input(p, ratio, 2.0, 2.0 * a, kPacking), PETSC_COMM_WORLD);
+    const Model fresh_model =
+        build_model(elastic_model_input(p, ratio, 2.0, 2.0 * a, kPacking), PETSC_COMM_WORLD);
     const HomogenizationResult fresh = homogenize(fresh_model);
     expect_same(reused, fresh, solver + " k_S/k_N=" + std::to_string(a), tol);
     // The affine bound and (26)–(27) follow the material too.
@@ -93,7 +97,9 @@ std::vector<std::vector<std::string>> csv_rows(const std::string& path, std::vec
 
 }  // namespace
 
-TEST(SweepReuse, DirectSolverGivesTheResultsOfAFreshSetUp) { check_reuse_against_fresh(1.3, "cholesky"); }
+TEST(SweepReuse, DirectSolverGivesTheResultsOfAFreshSetUp) {
+  check_reuse_against_fresh(1.3, "cholesky");
+}
 
 TEST(SweepReuse, GamgGivesTheResultsOfAFreshSetUp) {
   ScopedOption gamg("-pc_type", "gamg");
@@ -163,7 +169,8 @@ TEST(SweepReuse, ASweepWithReuseWritesTheRowsOfASweepWithout) {
           scale = 0;
           for (int i = 1; i <= 6; ++i)
             for (int j = 1; j <= 6; ++j)
-              scale = std::max(scale, std::abs(std::stod(rows[0][r][column(m + std::to_string(10 * i + j))])));
+              scale =
+                  std::max(scale, std::abs(std::stod(rows[0][r][column(m + std::to_string(10 * i + j))])));
         }
       EXPECT_NEAR(x, y, 1e-10 * scale) << "row " << r << " column " << h;
     }
@@ -187,7 +194,8 @@ TEST(SweepReuse, ARunWhoseSolveFailsCostsItsRowNotTheSweep) {
     EXPECT_EQ(s.skipped, 2);
   }
   ASSERT_FALSE(said.empty());
-  EXPECT_NE(said.front().find("skipped N=100 seed=1 I_R=1.3 k_S/k_N=0.1: "), std::string::npos) << said.front();
+  EXPECT_NE(said.front().find("skipped N=100 seed=1 I_R=1.3 k_S/k_N=0.1: "), std::string::npos)
+      << said.front();
   EXPECT_NE(said.front().find("did not converge"), std::string::npos) << said.front();
   // Nothing was written for them: a re-run with a working solver computes both.
   const SweepSummary again = run_sweep(o, PETSC_COMM_WORLD);
