@@ -147,6 +147,23 @@ static PetscNullSpace rigid_body_modes(const Model& m, Mat P) {
   return nsp;
 }
 
+/// GAMG's Chebyshev smoothers take λ_max of D⁻¹P from the Krylov estimate made
+/// while smoothing the prolongators, 10 iterations by default. With soft shear
+/// (k_S/k_N = 10⁻³, I_R = 1.05, N ≥ 3200) ten iterations underestimate it by
+/// ~20 %, beyond Chebyshev's safety factor 1.1: the smoother then amplifies the
+/// top of the spectrum and CG stops with DIVERGED_INDEFINITE_PC. 50 iterations
+/// converge the estimate (cost: a few fine-level products in the set-up); more is
+/// not better: at 200 the estimating CG broke down (DIVERGED_PC_FAILED) on the
+/// same cell. A value the user gives (-pc_gamg_esteig_ksp_max_it) wins.
+static void default_gamg_eigen_estimate(KSP ksp) {
+  const char* prefix = nullptr;
+  LF_PETSC(KSPGetOptionsPrefix(ksp, &prefix));
+  const std::string name = std::string("-") + (prefix ? prefix : "") + "pc_gamg_esteig_ksp_max_it";
+  PetscBool set = PETSC_FALSE;
+  LF_PETSC(PetscOptionsHasName(nullptr, nullptr, name.c_str(), &set));
+  if (!set) LF_PETSC(PetscOptionsSetValue(nullptr, name.c_str(), "50"));
+}
+
 PetscKSP make_linear_solver(const Model& m, Mat A, Mat P, std::string* description) {
   PetscKSP ksp;
   LF_PETSC(KSPCreate(m.comm, ksp.out()));
@@ -176,6 +193,10 @@ PetscKSP make_linear_solver(const Model& m, Mat A, Mat P, std::string* descripti
   PetscNullSpace nsp = rigid_body_modes(m, P);
   LF_PETSC(MatSetNearNullSpace(P, nsp));
   LF_PETSC(KSPSetFromOptions(ksp));
+  // Read when the preconditioner is set up, so setting it now is in time.
+  PetscBool is_gamg = PETSC_FALSE;
+  LF_PETSC(PetscObjectTypeCompare((PetscObject)pc, PCGAMG, &is_gamg));
+  if (is_gamg) default_gamg_eigen_estimate(ksp);
   if (description) {
     KSPType kt;
     PCType pt;
