@@ -194,10 +194,13 @@ def analyse(rows):
     for (ratio, ksr), rs in sorted(groups.items()):
         n = np.array([r["n"] for r in rs], float)
         g = {"ratio": ratio, "ksr": ksr, "table": [], "fits": {}, "aniso": {}}
+        g["points"] = {key: [[float(r["n"]), float(f(r))] for r in rs] for key, (_, f) in QUANTS.items()}
         for key, (_, f) in QUANTS.items():
             g["fits"][key] = extrapolate(n, np.array([f(r) for r in rs]))
         if all("analytic_E" in r for r in rs):
             g["fits"]["analytic_E"] = extrapolate(n, np.array([r["analytic_E"] / r["kn"] for r in rs]))
+            # The packing's link density (sum A L / V) moves with N too; E over (27) takes it out.
+            g["fits"]["E_over_27"] = extrapolate(n, np.array([r["E_avg"] / r["analytic_E"] for r in rs]))
             g["analytic_nu"] = rs[0]["analytic_nu"]
         for key in ANISO:
             if all(key in r for r in rs):
@@ -263,6 +266,8 @@ def plot(result, path):
             f1, fr = fit["fixed"]["1.0"], fit["free"]
             a.axhspan(fit["X_inf"] - fit["X_inf_err"], fit["X_inf"] + fit["X_inf_err"], color="C2", alpha=0.25,
                       label=f"N→∞: {fit['X_inf']:.4f} ± {fit['X_inf_err']:.4f}")
+            pts = np.array(g["points"][key])
+            a.plot(pts[:, 0] * 1.04, pts[:, 1], ".", color="0.55", ms=4, label="one packing (seed)")
             a.errorbar(N, m, yerr=s, fmt="o", color="C0", capsize=3, label="mean ± std over seeds")
             a.plot(nn, f1["X_inf"] + f1["a"] / nn, "C3-", label="fit X∞ + a/N")
             a.plot(nn, fr["X_inf"] + fr["a"] * nn ** -fr["alpha"], "C1--", lw=1,
