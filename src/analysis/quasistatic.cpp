@@ -293,6 +293,37 @@ PetscErrorCode QuasiStaticSolver::form_jacobian(SNES snes, Vec x, Mat J, Mat P, 
   return 0;
 }
 
+bool QuasiStaticSolver::fallback_line_search(SNESConvergedReason reason, PetscInt its, long step) {
+  // Past the peak the residual is only piecewise smooth: a link switching
+  // between softening (negative tangent, (34)) and unloading along its secant
+  // puts a kink into F within one Newton step. The backtracking line search
+  // then finds no decrease of |F| along the Newton direction and shrinks the
+  // step to nothing (DIVERGED_LINE_SEARCH, or MAX_IT with λ ~ 1e-7), whatever
+  // the load step: cutting cannot help. Full Newton steps jump over the kink
+  // onto the branch the tangent predicted and converge like a semismooth
+  // Newton method; the residual test is the same, so what they accept is an
+  // equilibrium all the same. Not for failures full steps cannot mend.
+  if (line_search_ == SNESLINESEARCHBASIC || !fault_.empty()) return false;
+  if (reason != SNES_DIVERGED_LINE_SEARCH && reason != SNES_DIVERGED_MAX_IT && reason != SNES_DIVERGED_DTOL &&
+      reason != SNES_DIVERGED_LOCAL_MIN)
+    return false;
+  SNESLineSearch ls;
+  LF_PETSC(SNESGetLineSearch(snes_, &ls));
+  LF_PETSC(SNESLineSearchSetType(ls, SNESLINESEARCHBASIC));
+  LF_PETSC(SNESSetTolerances(snes_, PETSC_DEFAULT, PETSC_DEFAULT, PETSC_DEFAULT, 2 * max_it_, PETSC_DEFAULT));
+  if (notice_)
+    notice_("retry: step " + std::to_string(step) + " (" + rejection_reason(reason, its) +
+            ") with full Newton steps (line search basic)");
+  return true;
+}
+
+void QuasiStaticSolver::restore_line_search() {
+  SNESLineSearch ls;
+  LF_PETSC(SNESGetLineSearch(snes_, &ls));
+  LF_PETSC(SNESLineSearchSetType(ls, line_search_.c_str()));
+  LF_PETSC(SNESSetTolerances(snes_, PETSC_DEFAULT, PETSC_DEFAULT, PETSC_DEFAULT, max_it_, PETSC_DEFAULT));
+}
+
 std::string QuasiStaticSolver::rejection_reason(SNESConvergedReason reason, PetscInt its) const {
   std::string why = std::string(SNESConvergedReasons[reason]) + " after " + std::to_string(its) +
                     " Newton iteration" + (its == 1 ? "" : "s");
@@ -369,6 +400,16 @@ QuasiStaticOutcome QuasiStaticSolver::run(const std::vector<LoadSegment>& segmen
   const double f_scale = kmax * area * (emax > 0 ? emax : 1.0);
   LF_PETSC(SNESSetTolerances(snes_, 1e-10 * f_scale, 1e-9, 1e-14, 25, 100000));
   LF_PETSC(SNESSetFromOptions(snes_));
+  {
+    // The line search and iteration limit chosen (in code or by options), put
+    // back after every fallback attempt.
+    SNESLineSearch ls;
+    SNESLineSearchType t;
+    LF_PETSC(SNESGetLineSearch(snes_, &ls));
+    LF_PETSC(SNESLineSearchGetType(ls, &t));
+    line_search_ = t;
+    LF_PETSC(SNESGetTolerances(snes_, nullptr, nullptr, nullptr, &max_it_, nullptr));
+  }
 
   // A restart (restore()) goes on inside the segment it stopped in, from the
   // loop state of its last committed step.
@@ -450,6 +491,19 @@ QuasiStaticOutcome QuasiStaticSolver::run(const std::vector<LoadSegment>& segmen
       PetscInt its = 0, lits = 0;
       LF_PETSC(SNESGetIterationNumber(snes_, &its));
       LF_PETSC(SNESGetLinearSolveIterations(snes_, &lits));
+      if (reason <= 0 && fallback_line_search(reason, its, step + 1)) {
+        // Same step, same predictor, full Newton steps (see fallback_line_search()).
+        LF_PETSC(VecCopy(xbar_, x_));
+        history_.rollback();
+        fault_.clear();
+        PetscInt its0 = its, lits0 = lits;
+        LF_PETSC(SNESSolve(snes_, nullptr, x_));
+        LF_PETSC(SNESGetConvergedReason(snes_, &reason));
+        LF_PETSC(SNESGetIterationNumber(snes_, &its));
+        LF_PETSC(SNESGetLinearSolveIterations(snes_, &lits));
+        restore_line_search();
+        its += its0, lits += lits0;
+      }
       const bool forced = settings_.control.force_cut_step == step + 1 && !forced_done;
       bool ok = reason > 0 && !forced;
       StepResult r;
@@ -485,7 +539,7 @@ QuasiStaticOutcome QuasiStaticSolver::run(const std::vector<LoadSegment>& segmen
         easy = 0;
         double& f = dissipation_ ? tau_factor : factor;
         const std::string why = reason <= 0 ? rejection_reason(reason, its)
-                                : forced    ? std::string("forced (force_cut_step)")
+                                : forced    ? std::string("forced by force_cut_step")
                                             : std::string("spurious solution of the dissipation constraint");
         f *= 0.5;
         const bool too_small = f < settings_.control.min_factor * (1 - 1e-12);
@@ -507,6 +561,21 @@ QuasiStaticOutcome QuasiStaticSolver::run(const std::vector<LoadSegment>& segmen
             factor = std::min(1.0, settings_.control.max_factor);
             easy = 0;
             continue;
+          }
+          if (loading && peak > 0 && last.n_damaged > 0 &&
+              std::abs(last.S_load) < settings_.separated_ratio * peak) {
+            // The cell has come apart: what little stress is left cannot hold
+            // the free macro strains (a crack through the cell makes them a
+            // near-mechanism), and there is nothing more to follow.
+            if (message) {
+              char text[160];
+              std::snprintf(text, sizeof text, "separated: |S_load| = %.3g x its peak %.6g", std::abs(last.S_load) / peak,
+                            peak);
+              *message = "load segment " + std::to_string(si + 1) + " " + text + " (< " +
+                         std::to_string(settings_.separated_ratio) + "); step " + std::to_string(step + 1) +
+                         " did not converge (" + why + ")";
+            }
+            return QuasiStaticOutcome::Separated;
           }
           if (message)
             *message = "step " + std::to_string(step + 1) + " of load segment " + std::to_string(si + 1) +
@@ -552,7 +621,13 @@ QuasiStaticOutcome QuasiStaticSolver::run(const std::vector<LoadSegment>& segmen
       // the grid of the doubled step so that the nominal load levels are reached exactly.
       easy = its <= settings_.control.easy_iterations ? easy + 1 : 0;
       if (dissipation_) {
-        if (easy >= settings_.control.grow_after && 2 * tau_factor <= settings_.control.max_factor * (1 + 1e-12)) {
+        // Δτ may grow past its start value: once the crack runs, the cell mostly
+        // unloads along its secant and each step releases far less energy than
+        // the first post-peak step did (with Δτ capped at that, runs took
+        // thousands of one-iteration steps). The cap is a fraction of the energy
+        // still stored, which bounds what a step can release.
+        const double tau_cap = std::max(tau0 * settings_.control.max_factor, r.w_stored / 16);
+        if (easy >= settings_.control.grow_after && 2 * tau0 * tau_factor <= tau_cap * (1 + 1e-12)) {
           tau_factor *= 2;
           easy = 0;
         }

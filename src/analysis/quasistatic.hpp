@@ -49,6 +49,9 @@ struct QuasiStaticSettings {
   StepControl control;
   /// Stop a loading segment once |S_load| < stop_ratio · its peak (0: run to the target).
   double stop_ratio = 0;
+  /// A loading segment whose step fails at the minimum size once |S_load| <
+  /// separated_ratio · its peak ends as separated (not as a failure).
+  double separated_ratio = 0.02;
   /// After the peak of a loading segment with one driven component, control the
   /// step by its dissipated energy instead of the driven strain (follows snap-backs).
   bool dissipation_after_peak = true;
@@ -75,7 +78,9 @@ struct StepResult {
   bool dissipation_control = false;  ///< this step was controlled by its dissipation
 };
 
-enum class QuasiStaticOutcome { Completed, Stopped, StepTooSmall };
+/// Separated: a loading segment could not go on, but its driven stress had
+/// already fallen below separated_ratio × its peak (complete separation).
+enum class QuasiStaticOutcome { Completed, Stopped, Separated, StepTooSmall };
 
 /// Where the step loop stands after a committed step: everything run() needs,
 /// besides the solution vectors and the committed history, to go on from there
@@ -138,6 +143,10 @@ class QuasiStaticSolver {
   StepResult evaluate_state(Vec u);
   std::string nonfinite_residual(Vec x, Vec F);
   std::string rejection_reason(SNESConvergedReason reason, PetscInt its) const;
+  /// After a failed attempt: switch to full Newton steps for one retry of the
+  /// same step (true), or say that a retry would not help (false).
+  bool fallback_line_search(SNESConvergedReason reason, PetscInt its, long step);
+  void restore_line_search();
 
   const Model& model_;
   QuasiStaticSettings settings_;
@@ -161,6 +170,8 @@ class QuasiStaticSolver {
   // What the callbacks found wrong in the current attempt (NaN/inf, an
   // inadmissible state): set inside SNESSolve, read when the attempt fails.
   std::string fault_;
+  std::string line_search_;  // the SNES line search type in use (after options)
+  PetscInt max_it_ = 25;     // the SNES iteration limit in use (after options)
   std::function<void(const std::string&)> notice_;
 };
 

@@ -38,6 +38,12 @@ ParamSpec params() {
       .min(0.0)
       .max(1.0)
       .value(0.0);
+  s.real("separated_ratio",
+         "a loading step that fails at min_step once |S_load| < separated_ratio x its peak ends the run as "
+         "separated (exit 0) instead of a failure")
+      .min(0.0)
+      .max(1.0)
+      .value(0.02);
   s.integer("force_cut_step", "reject the first attempt of this step once (tests the step cutting); 0: never")
       .min(0)
       .value(0);
@@ -216,6 +222,7 @@ class QuasiStaticRunner : public AnalysisRunner {
       std::printf("peak: S_load = %.6e at E_load = %.6e (step %ld); end: w_ext = %.6e, dissipated = %.6e\n",
                   peak.S_load, peak.E_load, peak.step, last.w_ext, last.dissipated);
       if (outcome == QuasiStaticOutcome::Stopped) std::printf("stopped: %s\n", message.c_str());
+      if (outcome == QuasiStaticOutcome::Separated) std::printf("%s\n", message.c_str());
       std::printf("results: %s\n", (out / "steps.csv").string().c_str());
       std::fflush(stdout);
       if (outcome == QuasiStaticOutcome::StepTooSmall)
@@ -245,6 +252,7 @@ std::unique_ptr<AnalysisRunner> prepare(const ModelInput& in) {
   s.control.grow_after = int(p.integer("grow_after"));
   s.control.force_cut_step = p.integer("force_cut_step");
   s.stop_ratio = p.real("stop_ratio");
+  s.separated_ratio = p.real("separated_ratio");
   s.dissipation_after_peak = p.string("control") == "auto";
   auto segs = parse_load_records(in.analysis_records, p.record_loc());
   return std::make_unique<QuasiStaticRunner>(s, std::move(segs), p.integer("vtk_every"), p.integer("checkpoint_every"));
