@@ -2,8 +2,9 @@
 # Build LinkFEM with AddressSanitizer and UndefinedBehaviorSanitizer
 # (the CMake option LINKFEM_SANITIZE) and run the test suite under them.
 #
-#   scripts/sanitize.sh                 unit tests and the bad-input catalogue
-#   scripts/sanitize.sh -L regression   any ctest selection instead
+#   scripts/sanitize.sh                 the whole ctest suite (unit, bad inputs,
+#                                       regression, MPI)
+#   scripts/sanitize.sh -L unit         any ctest selection instead
 #
 # Build folder: $LINKFEM_SANITIZE_BUILD (default build-sanitize/), jobs: $JOBS
 # (default 2). Not part of `make test`: the instrumented build is slow.
@@ -23,6 +24,14 @@ cmake --build "$build" -j "$jobs"
 
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=0:abort_on_error=1:strict_string_checks=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1:exitcode=99}"
-if [ $# -eq 0 ]; then set -- -L "unit|bad_input"; fi
+# The instrumented code runs a few times slower: the TIMEOUT of every test is
+# multiplied by $TIMEOUT_SCALE (default 4) in this build folder only (the
+# generated CTestTestfile.cmake files; a reconfigure writes them afresh).
+scale=${TIMEOUT_SCALE:-4}
+find "$build/tests" -name CTestTestfile.cmake | while read -r f; do
+  grep -q linkfem_timeout_scaled "$f" && continue
+  perl -pi -e 's/TIMEOUT "(\d+)"/"TIMEOUT \"" . ($1 * '"$scale"') . "\""/ge' "$f"
+  echo "# linkfem_timeout_scaled x$scale" >> "$f"
+done
 cd "$build"
 ctest --output-on-failure -j "$jobs" "$@"

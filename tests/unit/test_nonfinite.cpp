@@ -223,7 +223,9 @@ TEST(NonFinite, QuasistaticCutsThenStopsNamingStepAndLink) {
   for (size_t i = 0; i < rows.size(); ++i) {
     EXPECT_EQ(rows[i][0], double(i + 1));
     EXPECT_LT(rows[i][14], limit);
-    if (i) EXPECT_GT(rows[i][14], rows[i - 1][14]);
+    if (i) {
+      EXPECT_GT(rows[i][14], rows[i - 1][14]);
+    }
     EXPECT_NEAR(rows[i][15], M_PI / 4 * rows[i][14], 1e-9 * limit);
   }
   EXPECT_GT(rows.back()[14], limit - 3 * fmin * delta);
