@@ -264,8 +264,9 @@ def plot(result, path):
             s = np.array([t[key + "_std"] for t in g["table"]])
             fit = g["fits"][key]
             f1, fr = fit["fixed"]["1.0"], fit["free"]
+            d = max(4, 1 - int(math.floor(math.log10(fit["X_inf_err"])))) if fit["X_inf_err"] > 0 else 4
             a.axhspan(fit["X_inf"] - fit["X_inf_err"], fit["X_inf"] + fit["X_inf_err"], color="C2", alpha=0.25,
-                      label=f"N→∞: {fit['X_inf']:.4f} ± {fit['X_inf_err']:.4f}")
+                      label=f"N→∞: {fit['X_inf']:.{d}f} ± {fit['X_inf_err']:.{d}f}")
             pts = np.array(g["points"][key])
             a.plot(pts[:, 0] * 1.04, pts[:, 1], ".", color="0.55", ms=4, label="one packing (seed)")
             a.errorbar(N, m, yerr=s, fmt="o", color="C0", capsize=3, label="mean ± std over seeds")
