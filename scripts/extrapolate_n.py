@@ -287,7 +287,7 @@ def plot(result, path):
             for ki, key in enumerate(have):
                 m = np.array([t[key] for t in g["table"]])
                 pl = g["aniso"].get(key)
-                lab = f"{ANISO[key]}, I_R={g['ratio']:g}" + (f": slope {pl['slope']:.2f}" if pl else "")
+                lab = f"{ANISO[key]}, I_R={g['ratio']:g}, ks/kn={g['ksr']:g}" + (f": slope {pl['slope']:.2f}" if pl else "")
                 a.plot(N, m, ["o-", "s--"][ki], color=f"C{gi}", label=lab, ms=4)
         if have:
             ref = max(t[have[0]] for g in result for t in g["table"])
