@@ -438,6 +438,7 @@ QuasiStaticOutcome QuasiStaticSolver::run(const std::vector<LoadSegment>& segmen
     double lambda = 0, factor = std::min(1.0, settings_.control.max_factor);
     int easy = 0, cuts = 0;
     bool forced_done = false;
+    long switched_at = -1;  // step after which strain control last handed over to dissipation control
     StepResult before_last = last;
     if (resuming) {
       const QuasiStaticProgress& p = progress_;
@@ -560,6 +561,22 @@ QuasiStaticOutcome QuasiStaticSolver::run(const std::vector<LoadSegment>& segmen
             lambda = std::clamp((last.E_load - a0) / (seg.target - a0), 0.0, 1.0);
             factor = std::min(1.0, settings_.control.max_factor);
             easy = 0;
+            continue;
+          }
+          // Strain control stalls at a limit point (a peak or a snap-back the
+          // stress has not yet fallen before): try dissipation control from
+          // here, once per committed step, the energy of the last step as Δτ.
+          const double g = 0.5 * (before_last.S_load * (last.E_load - before_last.E_load) -
+                                  before_last.E_load * (last.S_load - before_last.S_load));
+          if (loading && settings_.dissipation_after_peak && last.n_damaged > 0 && switched_at != step) {
+            switched_at = step;
+            dissipation_ = true;
+            tau0 = g > 0 ? g : last.w_stored / 1024;
+            dis_tau_prev_ = g > 0 ? g : 0.0;
+            tau_factor = 1;
+            easy = 0;
+            rows_.erase(std::remove(rows_.begin(), rows_.end(), e0_ + kd), rows_.end());
+            if (notice_) notice_("strain control stalls at step " + std::to_string(step + 1) + ": dissipation control from here");
             continue;
           }
           if (loading && peak > 0 && last.n_damaged > 0 &&
