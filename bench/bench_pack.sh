@@ -32,5 +32,5 @@ echo "| N | runs | median wall s | range s | median CPU s | median φ | median z
 echo "|---|---|---|---|---|---|---|---|---|---|"
 run 1000 1 2 3 4 5
 run 10000 1 2 3
-run 100000 1
+run 100000 1 2
 if [ "$BIG" = "--big" ]; then run 1000000 1; fi

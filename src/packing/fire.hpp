@@ -30,9 +30,11 @@ struct FireOptions {
   /// that relaxing it further costs far more than compressing it a little.
   /// 0: never.
   double min_mean_overlap = 0;
-  /// Called every `report_every` iterations (progress), may be empty.
+  /// Called every `report_every` iterations (progress), may be empty. The
+  /// generator's callback prints only every few seconds; asking often keeps
+  /// that true at N = 1e6, where 500 steps take over a minute.
   std::function<void(std::int64_t, const ForceSums&)> on_report;
-  std::int64_t report_every = 500;
+  std::int64_t report_every = 10;
 };
 
 struct FireResult {
