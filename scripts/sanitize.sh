@@ -19,11 +19,14 @@ src=$(cd "$(dirname "$0")/.." && pwd)
 build=${LINKFEM_SANITIZE_BUILD:-$src/build-sanitize}
 jobs=${JOBS:-2}
 
+# Set before the build too: listing a GoogleTest executable's cases (at
+# build time) runs it, and LeakSanitizer would fail that on MPI's allocations.
+export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=0:abort_on_error=1:strict_string_checks=1}"
+export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1:exitcode=99}"
+
 cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLINKFEM_SANITIZE=ON -DLINKFEM_NATIVE=OFF
 cmake --build "$build" -j "$jobs"
 
-export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=0:abort_on_error=1:strict_string_checks=1}"
-export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1:exitcode=99}"
 # The instrumented code runs a few times slower: the TIMEOUT of every test is
 # multiplied by $TIMEOUT_SCALE (default 4) in this build folder only (the
 # generated CTestTestfile.cmake files; a reconfigure writes them afresh).
