@@ -1,10 +1,13 @@
 """Helpers of the quasi-static regression cases: run linkfem, read steps.csv,
-read the homogenization JSON. Only the standard library and numpy."""
+read the homogenization JSON, the links' own damage dissipation from the last
+VTK links file. Only the standard library and numpy."""
 import csv
 import json
+import math
 import os
 import subprocess
 import sys
+import xml.etree.ElementTree as ET
 
 import numpy as np
 
@@ -51,3 +54,31 @@ def homogenized_D(exe, packing, kn, ks, outdir):
 def check(name, ok, detail):
     print(("ok   " if ok else "FAIL ") + name + ": " + detail, flush=True)
     return bool(ok)
+
+
+def damage_dissipation(k, kn, eps0, epsf, samples=20001):
+    """Energy per unit volume a link dissipates by damage up to kappa = k under
+    the exponential law (MODEL.md (34)): D(k) = int 1/2 k_N kappa^2 d omega,
+    by the trapezoidal rule on `samples` points."""
+    if k <= eps0:
+        return 0.0
+    x = np.linspace(eps0, k, samples)
+    om = 1 - (eps0 / x) * np.exp(-(x - eps0) / epsf)
+    y = 0.5 * kn * x * x * (1 - om) * (1 / x + 1 / epsf)  # 1/2 k_N kappa^2 d omega / d kappa
+    return float(np.sum(0.5 * (y[1:] + y[:-1]) * np.diff(x)))
+
+
+def links_damage_dissipation(outdir, packing, kn, eps0, epsf):
+    """sum over links A L D(kappa) / V at the last VTK links file of the run in
+    outdir/qs/vtk (A = pi R^2 of the packing's first radius, V the cell volume)."""
+    with open(packing) as f:
+        C = [float(v) for v in f.readline().split()[2:5]]
+        R = float(f.readline().split()[3])
+    vtk = os.path.join(outdir, "qs", "vtk")
+    last = sorted(v for v in os.listdir(vtk) if v.startswith("links"))[-1]
+    root = ET.parse(os.path.join(vtk, last)).getroot()
+    arrays = {a.get("Name"): np.array(a.text.split(), dtype=float) for a in root.iter("DataArray") if a.text}
+    pts = arrays["position"].reshape(-1, 2, 3)
+    L = np.linalg.norm(pts[:, 1] - pts[:, 0], axis=1)
+    A = math.pi * R * R
+    return sum(A * l * damage_dissipation(k, kn, eps0, epsf) for l, k in zip(L, arrays["kappa"])) / (C[0] * C[1] * C[2])

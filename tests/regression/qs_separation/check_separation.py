@@ -16,15 +16,13 @@ parameters of qs_tension (c0 = 1e-2). Checks:
      the VTK links file and integrated here; the rest is the plastic shear work
      of the nearly broken links, whose cap c0 (1 - omega) is small).
 usage: check_separation.py LINKFEM DATA_DIR OUT_DIR"""
-import math
 import os
 import sys
-import xml.etree.ElementTree as ET
 
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "qs_common"))
-from qs_tools import check, read_steps, run, write_deck  # noqa: E402
+from qs_tools import check, links_damage_dissipation, read_steps, run, write_deck  # noqa: E402
 
 exe, data, out = sys.argv[1:4]
 packing = os.path.join(data, "yade_N100_s1.txt")
@@ -57,31 +55,7 @@ ok &= check("free stresses zero", free < 1e-9 * peak, f"max |S_free| = {free:.2e
 E0 = np.concatenate([[0.0], E])
 S0 = np.concatenate([[0.0], S])
 W = float(np.sum(0.5 * (S0[1:] + S0[:-1]) * np.diff(E0)))
-with open(packing) as f:
-    C = [float(v) for v in f.readline().split()[2:5]]
-V = C[0] * C[1] * C[2]
-vtus = sorted(v for v in os.listdir(os.path.join(out, "qs", "vtk")) if v.startswith("links"))
-root = ET.parse(os.path.join(out, "qs", "vtk", vtus[-1])).getroot()
-arrays = {a.get("Name"): np.array(a.text.split(), dtype=float) for a in root.iter("DataArray") if a.text}
-pts = arrays["position"].reshape(-1, 2, 3)
-L = np.linalg.norm(pts[:, 1] - pts[:, 0], axis=1)
-
-
-def damage_dissipation(k):
-    if k <= EPS0:
-        return 0.0
-    x = np.linspace(EPS0, k, 20001)
-    om = 1 - (EPS0 / x) * np.exp(-(x - EPS0) / EPSF)
-    y = 0.5 * KN * x * x * (1 - om) * (1 / x + 1 / EPSF)
-    return float(np.sum(0.5 * (y[1:] + y[:-1]) * np.diff(x)))
-
-
-R = None
-with open(packing) as f:
-    f.readline()
-    R = float(f.readline().split()[3])
-A = math.pi * R * R
-local = sum(A * l * damage_dissipation(k) for l, k in zip(L, arrays["kappa"])) / V
+local = links_damage_dissipation(out, packing, KN, EPS0, EPSF)
 stored = s["w_stored"][-1]
 dis = s["dissipated"][-1]
 ok &= check("stored energy small at the end", stored < 0.01 * W, f"w_stored = {stored:.3e}, W = {W:.6e}")

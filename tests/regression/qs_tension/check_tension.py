@@ -11,15 +11,13 @@ no link yields in shear). Checks:
   4. the energy to the end of the run (stop at 30% of the peak) against the
      recorded value; the stress after the peak is followed to 30% of the peak.
 usage: check_tension.py LINKFEM DATA_DIR OUT_DIR"""
-import math
 import os
 import sys
-import xml.etree.ElementTree as ET
 
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "qs_common"))
-from qs_tools import check, homogenized_D, read_steps, run, write_deck  # noqa: E402
+from qs_tools import check, homogenized_D, links_damage_dissipation, read_steps, run, write_deck  # noqa: E402
 
 exe, data, out = sys.argv[1:4]
 packing = os.path.join(data, "yade_N100_s1.txt")
@@ -51,28 +49,7 @@ ok &= check("followed past the peak", s["S_load"][-1] < 0.3 * s["S_load"][i] * 1
             f"end S_load = {s['S_load'][-1]:.3e} after the peak {s['S_load'][i]:.3e}")
 
 # 3. Energy balance against the links' own dissipation.
-with open(packing) as f:
-    C = [float(v) for v in f.readline().split()[2:5]]
-V = C[0] * C[1] * C[2]
-vtus = sorted(os.listdir(os.path.join(out, "qs", "vtk")))
-root = ET.parse(os.path.join(out, "qs", "vtk", [v for v in vtus if v.startswith("links")][-1])).getroot()
-arrays = {a.get("Name"): np.array(a.text.split(), dtype=float) for a in root.iter("DataArray") if a.text}
-pts = arrays["position"].reshape(-1, 2, 3)
-L = np.linalg.norm(pts[:, 1] - pts[:, 0], axis=1)
-kappa = arrays["kappa"]
-
-
-def damage_dissipation(k):
-    if k <= EPS0:
-        return 0.0
-    x = np.linspace(EPS0, k, 4001)
-    om = 1 - (EPS0 / x) * np.exp(-(x - EPS0) / EPSF)
-    dom = (1 - om) * (1 / x + 1 / EPSF)
-    y = 0.5 * KN * x * x * dom
-    return float(np.sum(0.5 * (y[1:] + y[:-1]) * np.diff(x)))
-
-
-local = sum(math.pi * l * damage_dissipation(k) for l, k in zip(L, kappa)) / V
+local = links_damage_dissipation(out, packing, KN, EPS0, EPSF)
 glob = s["dissipated"][-1]
 # The global value integrates S·dE with the trapezoidal rule over the steps;
 # 2% covers that quadrature error on the softening branch.
