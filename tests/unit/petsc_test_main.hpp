@@ -6,6 +6,7 @@
 #include <petscsys.h>
 
 #include <cstdio>
+#include <functional>
 #include <map>
 #include <sstream>
 #include <string>
@@ -54,6 +55,20 @@ class ScopedOption {
  private:
   std::string name_;
 };
+
+/// Runs `set_up` once for the whole test program, after PetscInitialize (a
+/// PETSc option all of a file's tests share, say). At namespace scope:
+///   const bool kQuiet = linkfem::test::for_all_tests([] { ... });
+inline bool for_all_tests(std::function<void()> set_up) {
+  struct Once : ::testing::Environment {
+    std::function<void()> fn;
+    void SetUp() override { fn(); }
+  };
+  auto* env = new Once;  // gtest owns registered environments
+  env->fn = std::move(set_up);
+  ::testing::AddGlobalTestEnvironment(env);
+  return true;
+}
 
 }  // namespace linkfem::test
 

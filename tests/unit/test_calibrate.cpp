@@ -14,6 +14,12 @@
 #include "model/build_model.hpp"
 #include "packing/packing_io.hpp"
 #include "util/error.hpp"
+#include "petsc_test_main.hpp"
+
+// The sweeps and calibrations here need no zero-energy-mode count (a MUMPS
+// factorisation per packing): off for every test of this file.
+static const bool kNoModeCount = linkfem::test::for_all_tests(
+    [] { PetscOptionsSetValue(nullptr, "-linkfem_count_modes", "false"); });
 
 using namespace linkfem;
 
@@ -100,13 +106,4 @@ TEST(Calibrate, ImpossibleTargetsAreInputErrors) {
   EXPECT_THROW(calibrate(options(-1.0, 0.2, 1.3), PETSC_COMM_WORLD), InputError);
   // I_R = 5 needs a cell wider than 10 R; these packings have C ≈ 8.7 R.
   EXPECT_THROW(calibrate(options(30e9, 0.2, 5.0), PETSC_COMM_WORLD), InputError);
-}
-
-int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  if (PetscInitialize(&argc, &argv, nullptr, nullptr) != 0) return 3;
-  PetscOptionsSetValue(nullptr, "-linkfem_count_modes", "false");
-  const int code = RUN_ALL_TESTS();
-  PetscFinalize();
-  return code;
 }

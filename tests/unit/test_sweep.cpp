@@ -16,6 +16,12 @@
 #include "analysis/sweep_record.hpp"
 #include "model/build_model.hpp"
 #include "packing/packing_io.hpp"
+#include "petsc_test_main.hpp"
+
+// The sweeps and calibrations here need no zero-energy-mode count (a MUMPS
+// factorisation per packing): off for every test of this file.
+static const bool kNoModeCount = linkfem::test::for_all_tests(
+    [] { PetscOptionsSetValue(nullptr, "-linkfem_count_modes", "false"); });
 
 using namespace linkfem;
 
@@ -180,13 +186,4 @@ TEST(Sweep, GeneratedPackingsAreCachedAndReused) {
   ASSERT_EQ(rows.size(), 1u);
   EXPECT_EQ(rows[0].at("n"), "100");
   EXPECT_NEAR(num(rows[0], "packing_fraction"), p.packing_fraction(), 1e-14);
-}
-
-int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  if (PetscInitialize(&argc, &argv, nullptr, nullptr) != 0) return 3;
-  PetscOptionsSetValue(nullptr, "-linkfem_count_modes", "false");
-  const int code = RUN_ALL_TESTS();
-  PetscFinalize();
-  return code;
 }

@@ -22,6 +22,14 @@
 #include "analysis/sweep_record.hpp"
 #include "model/build_model.hpp"
 #include "packing/packing_io.hpp"
+#include "petsc_test_main.hpp"
+
+// No zero-energy-mode count (a MUMPS factorisation per packing), and PETSc's
+// event log on: the tests count symbolic factorisations from it.
+static const bool kSetUp = linkfem::test::for_all_tests([] {
+  PetscLogDefaultBegin();
+  PetscOptionsSetValue(nullptr, "-linkfem_count_modes", "false");
+});
 
 using namespace linkfem;
 
@@ -201,14 +209,4 @@ TEST(SweepReuse, ARunWhoseSolveFailsCostsItsRowNotTheSweep) {
   const SweepSummary again = run_sweep(o, PETSC_COMM_WORLD);
   EXPECT_EQ(again.done, 2);
   EXPECT_EQ(again.resumed, 0);
-}
-
-int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  if (PetscInitialize(&argc, &argv, nullptr, nullptr) != 0) return 3;
-  PetscLogDefaultBegin();
-  PetscOptionsSetValue(nullptr, "-linkfem_count_modes", "false");
-  const int code = RUN_ALL_TESTS();
-  PetscFinalize();
-  return code;
 }
