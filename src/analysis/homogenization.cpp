@@ -16,18 +16,6 @@ namespace linkfem {
 
 namespace {
 
-/// Row e of `v` (global), broadcast from its owner.
-double global_value(const Model& m, Vec v, PetscInt row) {
-  PetscInt lo, hi;
-  LF_PETSC(VecGetOwnershipRange(v, &lo, &hi));
-  double val = 0;
-  int owner = 0, mine = (row >= lo && row < hi) ? m.rank() : 0;
-  if (row >= lo && row < hi) LF_PETSC(VecGetValues(v, 1, &row, &val));
-  MPI_Allreduce(&mine, &owner, 1, MPI_INT, MPI_MAX, m.comm);
-  MPI_Bcast(&val, 1, MPI_DOUBLE, owner, m.comm);
-  return val;
-}
-
 /// The displacement gradient of unit Voigt strain k in the convention of (7):
 /// H = [[Ex, Exy, 0], [0, Ey, Eyz], [Ezx, 0, Ez]].
 Mat3 unit_gradient(int k) {
@@ -134,16 +122,15 @@ HomogenizationResult homogenize(const Model& model, HomogenizationOperators& ops
 
   // K_c (the particle block, strains and pinned translations prescribed), the
   // stabilised P and the KSP, made or refilled: analysis/homogenization_operators.hpp.
-  ops.set_up_solver(&res.solver);
+  ops.set_up_solver(&res.solver);  // frees K (analysis/homogenization_operators.hpp)
+  K = nullptr;
   const Constraints& cons = ops.constraints();
-  Mat Kc = ops.constrained();
   KSP ksp = ops.solver();
   lap("solver_setup");
   report("assembled and set up " + res.solver);
 
   const PetscInt e0 = PetscInt(kDofsPerNode * model.control_node);
-  PetscVec xp = asm_.create_vector(), b = asm_.create_vector(), x = asm_.create_vector(),
-           r = asm_.create_vector();
+  PetscVec xp = asm_.create_vector(), b = asm_.create_vector(), x = asm_.create_vector();
   for (int k = 0; k < 6; ++k) {
     // Prescribed values: E_k = 1, all others (and the pinned translations) 0.
     LF_PETSC(VecZeroEntries(xp));
@@ -152,16 +139,20 @@ HomogenizationResult homogenize(const Model& model, HomogenizationOperators& ops
     if (e0 + k >= lo && e0 + k < hi) LF_PETSC(VecSetValue(xp, e0 + k, 1.0, INSERT_VALUES));
     LF_PETSC(VecAssemblyBegin(xp));
     LF_PETSC(VecAssemblyEnd(xp));
-    prescribed_rhs(K, xp, cons, b);
+    prescribed_rhs_from_product(ops.strain_coupling(k), xp, cons, b);  // K xp = K e_k
     // Start from the affine field u = H (x − x_pinned), φ = axial vector of the
     // skew part of H: it satisfies the constraints and (7), and leaves only the
     // fluctuations to the Krylov solver.
     affine_guess(model, k, x);
     res.iterations[k] = solve_or_throw(model, ksp, b, x, "homogenization: the linear solve of " + load_case_name(k));
     lap("solve");
-    // Reactions on the E DOFs: the macroscopic stress × V (MODEL.md §2).
-    LF_PETSC(MatMult(K, x, r));
-    for (int i = 0; i < 6; ++i) res.D(i, k) = global_value(model, r, e0 + i) / model.volume;
+    // Reactions on the E DOFs, the macroscopic stress × V (MODEL.md §2):
+    // e_iᵀ K x = (K e_i)·x, K being symmetric.
+    for (int i = 0; i < 6; ++i) {
+      PetscScalar ri = 0;
+      LF_PETSC(VecDot(ops.strain_coupling(i), x, &ri));
+      res.D(i, k) = ri / model.volume;
+    }
     check_stress_column(res.D, k, "reactions");
     // Love–Weber: σ = (1/V) Σ F ⊗ l over all links.
     Mat3 s = Mat3::Zero();
@@ -184,7 +175,7 @@ HomogenizationResult homogenize(const Model& model, HomogenizationOperators& ops
   PetscBool count = model.n_nodes() * kDofsPerNode <= 3000 ? PETSC_TRUE : PETSC_FALSE;
   LF_PETSC(PetscOptionsGetBool(nullptr, nullptr, "-linkfem_count_modes", &count, nullptr));
   if (count) {
-    res.zero_energy_modes = count_zero_energy_modes(Kc);
+    res.zero_energy_modes = count_zero_energy_modes(ops.constrained_copy());
     if (res.zero_energy_modes > 0) res.mechanism_particles = mechanism_particles(model, ksp, cons, 100);
     lap("mode_count");
   }

@@ -20,27 +20,35 @@ Mat HomogenizationOperators::assemble_stiffness() {
 
 void HomogenizationOperators::set_up_solver(std::string* description) {
   const bool first = !reuse_ || setups_ == 0;
+  cons_ = make_constraints(model_, {0, 1, 2, 3, 4, 5}, K_);
+  const PetscInt e0 = PetscInt(kDofsPerNode * model_.control_node);
+  for (int k = 0; k < 6; ++k) {
+    if (first) LF_PETSC(MatCreateVecs(K_, nullptr, coupling_[k].out()));
+    LF_PETSC(MatGetColumnVector(K_, coupling_[k], e0 + k));
+  }
+  PetscVec shift = stabilisation_shift(model_, K_, cons_, stabilization_from_options());
+  if (first)
+    shift_ = std::move(shift);
+  else
+    LF_PETSC(VecCopy(shift, shift_));  // the operator holds shift_
+  if (!reuse_) K_.reset();  // before P exists: the peak is one matrix, not two
+
   // All six strains are prescribed: the solve needs only the particle block.
   // Assembled without the control couplings, it has no dense row, and after the
   // constraints it equals the constrained full K entry by entry.
-  if (first) Kp_ = assembler_.create_matrix(Coupling::ParticlesOnly);
-  assembler_.assemble(u_, nullptr, Kp_, TangentKind::Elastic, Coupling::ParticlesOnly);
-  cons_ = make_constraints(model_, {0, 1, 2, 3, 4, 5}, K_);
-  // K_c and P are made by the same functions every time; on reuse their values
-  // go into the matrices the KSP already holds (same pattern by construction),
-  // which leaves the solver's pattern-dependent set-up valid.
-  PetscMat Kc = constrained_copy(Kp_, cons_);
-  if (first)
-    Kc_ = std::move(Kc);
-  else
-    LF_PETSC(MatCopy(Kc, Kc_, SAME_NONZERO_PATTERN));
-  PetscMat P = stabilised_copy(model_, K_, Kc_, cons_, stabilization_from_options());
-  if (first)
-    P_ = std::move(P);
-  else
-    LF_PETSC(MatCopy(P, P_, SAME_NONZERO_PATTERN));
   if (first) {
-    ksp_ = make_linear_solver(model_, Kc_, P_, &description_);
+    P_ = assembler_.create_matrix(Coupling::ParticlesOnly);
+    // Zeroed rows and columns keep their entries, so a refill on reuse finds
+    // the pattern the solver was set up for.
+    LF_PETSC(MatSetOption(P_, MAT_KEEP_NONZERO_PATTERN, PETSC_TRUE));
+  }
+  assembler_.assemble(u_, nullptr, P_, TangentKind::Elastic, Coupling::ParticlesOnly);
+  LF_PETSC(MatZeroRowsColumns(P_, PetscInt(cons_.rows.size()), cons_.rows.data(), cons_.diagonal,
+                              nullptr, nullptr));
+  LF_PETSC(MatDiagonalSet(P_, shift_, ADD_VALUES));
+  if (first) {
+    A_ = unshifted_operator(P_, shift_);
+    ksp_ = make_linear_solver(model_, A_, P_, &description_);
     LF_PETSC(KSPSetInitialGuessNonzero(ksp_, PETSC_TRUE));
     // GAMG could keep its prolongators too (-pc_gamg_reuse_interpolation true),
     // but a prolongator made for another k_S/k_N is a different preconditioner:
@@ -55,11 +63,22 @@ void HomogenizationOperators::set_up_solver(std::string* description) {
   } else {
     // Same objects, new values: PCSetUp sees an unchanged nonzero state and
     // takes the SAME_NONZERO_PATTERN path (numeric refactorisation only).
-    LF_PETSC(KSPSetOperators(ksp_, Kc_, P_));
+    LF_PETSC(KSPSetOperators(ksp_, A_, P_));
   }
   LF_PETSC(KSPSetUp(ksp_));
   ++setups_;
   if (description) *description = description_;
+}
+
+PetscMat HomogenizationOperators::constrained_copy() const {
+  PetscMat Kc;
+  LF_PETSC(MatDuplicate(P_, MAT_COPY_VALUES, Kc.out()));
+  PetscVec minus;
+  LF_PETSC(VecDuplicate(shift_, minus.out()));
+  LF_PETSC(VecCopy(shift_, minus));
+  LF_PETSC(VecScale(minus, -1.0));
+  LF_PETSC(MatDiagonalSet(Kc, minus, ADD_VALUES));
+  return Kc;
 }
 
 }  // namespace linkfem

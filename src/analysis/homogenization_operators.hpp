@@ -1,19 +1,15 @@
 #pragma once
 /// The operators of an elastic homogenization (MODEL.md §3), kept between runs
-/// on one model: K (all couplings, for the reactions), the particle block K_c
-/// with the six strains and the pinned translations prescribed, the stabilised
-/// preconditioning matrix P and the KSP.
+/// on one model. Memory is the limit of large cells, so one matrix of the
+/// particle block is stored: P, assembled without the control couplings, with
+/// the six strains and the pinned translations prescribed and the stabilising
+/// diagonal (linear_solver.hpp) added in place. The Krylov operator K_c is
+/// P minus that diagonal, applied matrix-free. The full K (with the dense
+/// macro-strain rows) is needed only for the six columns of the strain
+/// couplings K e_k: the right-hand sides of the load cases and, by symmetry of
+/// K, the reactions e_iᵀ K x = (K e_i)·x. It is freed once they are taken
+/// (kept, with reuse, for its pattern).
 ///
-/// A k_S/k_N sweep changes only the link materials: the link graph, the DOF
-/// layout and so the nonzero patterns stay. With reuse on, a later set-up
-/// refills the values of the same matrices (no second preallocation) and hands
-/// them to the same KSP, so the solver redoes only what depends on the values:
-/// MUMPS keeps its symbolic Cholesky analysis (ordering, elimination tree) and
-/// refactorises numerically. GAMG rebuilds its hierarchy from the new values
-/// unless -pc_gamg_reuse_interpolation true asks it to keep the prolongators
-/// (faster set-up, but another preconditioner: results then move within the
-/// solver's tolerance, ~1e-10). By default the matrices' values are bit for bit
-/// those of a set-up from scratch, and so are the results.
 #include <string>
 
 #include "fem/assembler.hpp"
@@ -34,14 +30,17 @@ class HomogenizationOperators {
 
   /// Assemble K (all couplings) at u = 0 for the model's current link materials. Collective.
   Mat assemble_stiffness();
-  /// After assemble_stiffness(): the constraints, K_c, P and the KSP for the
-  /// current values, and KSPSetUp. `description` (may be null) gets the
-  /// solver's name, e.g. "cg + gamg". Collective.
+  /// After assemble_stiffness(): the constraints, the strain couplings, P, the
+  /// operator and the KSP for the current values, and KSPSetUp. Without reuse
+  /// this frees K. `description` (may be null) gets the solver's name, e.g.
+  /// "cg + gamg". Collective.
   void set_up_solver(std::string* description);
 
   Assembler& assembler() { return assembler_; }
-  Mat stiffness() const { return K_; }
-  Mat constrained() const { return Kc_; }
+  /// K e_k, k = 0..5: column k of the strain couplings (all rows). After set_up_solver().
+  Vec strain_coupling(int k) const { return coupling_[k]; }
+  /// A copy of K_c (assembled), for the zero-energy mode count of small cells.
+  PetscMat constrained_copy() const;
   KSP solver() const { return ksp_; }
   const Constraints& constraints() const { return cons_; }
   /// Set-ups done so far (the first creates everything).
@@ -53,7 +52,9 @@ class HomogenizationOperators {
   HistoryStore history_;  // elastic links keep none; the assembler wants one
   Assembler assembler_;
   PetscVec u_;  // zero: the tangent at the reference state
-  PetscMat K_, Kp_, Kc_, P_;
+  PetscMat K_, P_, A_;
+  PetscVec shift_;
+  PetscVec coupling_[6];
   PetscKSP ksp_;
   Constraints cons_;
   std::string description_;

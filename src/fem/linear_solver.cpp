@@ -29,6 +29,11 @@ Constraints make_constraints(const Model& m, const std::vector<int>& prescribed_
 
 void prescribed_rhs(Mat K, Vec xbar, const Constraints& c, Vec b) {
   LF_PETSC(MatMult(K, xbar, b));
+  prescribed_rhs_from_product(b, xbar, c, b);
+}
+
+void prescribed_rhs_from_product(Vec k_xbar, Vec xbar, const Constraints& c, Vec b) {
+  if (k_xbar != b) LF_PETSC(VecCopy(k_xbar, b));
   LF_PETSC(VecScale(b, -1.0));
   PetscInt lo, hi;
   LF_PETSC(VecGetOwnershipRange(b, &lo, &hi));
@@ -71,7 +76,7 @@ PetscMat constrained_copy(Mat K, const Constraints& c) {
   return Kc;
 }
 
-PetscMat stabilised_copy(const Model& m, Mat K, Mat Kc, const Constraints& c, double eps) {
+PetscVec stabilisation_shift(const Model& m, Mat K, const Constraints& c, double eps) {
   PetscVec d;
   LF_PETSC(MatCreateVecs(K, nullptr, d.out()));
   LF_PETSC(MatGetDiagonal(K, d));
@@ -100,10 +105,65 @@ PetscMat stabilised_copy(const Model& m, Mat K, Mat Kc, const Constraints& c, do
     for (PetscInt r : c.rows) a[r - lo] = 0.0;
     LF_PETSC(VecRestoreArray(d, &a));
   }
+  return d;
+}
+
+PetscMat stabilised_copy(const Model& m, Mat K, Mat Kc, const Constraints& c, double eps) {
+  PetscVec d = stabilisation_shift(m, K, c, eps);
   PetscMat P;
   LF_PETSC(MatDuplicate(Kc, MAT_COPY_VALUES, P.out()));
   LF_PETSC(MatDiagonalSet(P, d, ADD_VALUES));
   return P;
+}
+
+namespace {
+/// Context of the operator made by unshifted_operator: it holds references to
+/// P and the shift, and one work vector.
+struct Unshifted {
+  Mat P;
+  Vec shift, work;
+};
+
+PetscErrorCode unshifted_mult(Mat A, Vec x, Vec y) {
+  Unshifted* ctx = nullptr;
+  PetscFunctionBeginUser;
+  PetscCall(MatShellGetContext(A, &ctx));
+  PetscCall(MatMult(ctx->P, x, y));
+  PetscCall(VecPointwiseMult(ctx->work, ctx->shift, x));
+  PetscCall(VecAXPY(y, -1.0, ctx->work));  // y = P x − diag(shift) x
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode unshifted_destroy(Mat A) {
+  Unshifted* ctx = nullptr;
+  PetscFunctionBeginUser;
+  PetscCall(MatShellGetContext(A, &ctx));
+  PetscCall(MatDestroy(&ctx->P));
+  PetscCall(VecDestroy(&ctx->shift));
+  PetscCall(VecDestroy(&ctx->work));
+  delete ctx;
+  PetscFunctionReturn(0);
+}
+}  // namespace
+
+PetscMat unshifted_operator(Mat P, Vec shift) {
+  auto* ctx = new Unshifted{P, shift, nullptr};
+  LF_PETSC(PetscObjectReference((PetscObject)P));
+  LF_PETSC(PetscObjectReference((PetscObject)shift));
+  LF_PETSC(VecDuplicate(shift, &ctx->work));
+  PetscInt m, n, M, N, bs;
+  LF_PETSC(MatGetLocalSize(P, &m, &n));
+  LF_PETSC(MatGetSize(P, &M, &N));
+  LF_PETSC(MatGetBlockSize(P, &bs));
+  MPI_Comm comm;
+  LF_PETSC(PetscObjectGetComm((PetscObject)P, &comm));
+  PetscMat A;
+  LF_PETSC(MatCreateShell(comm, m, n, M, N, ctx, A.out()));
+  LF_PETSC(MatShellSetOperation(A, MATOP_MULT, (void (*)(void))unshifted_mult));
+  LF_PETSC(MatShellSetOperation(A, MATOP_DESTROY, (void (*)(void))unshifted_destroy));
+  LF_PETSC(MatSetBlockSize(A, bs));
+  LF_PETSC(MatSetOption(A, MAT_SYMMETRIC, PETSC_TRUE));
+  return A;
 }
 
 /// Near null space for AMG: per particle, the 6 rigid-body motions of the whole

@@ -24,6 +24,9 @@ Constraints make_constraints(const Model& m, const std::vector<int>& prescribed_
 /// free rows, diagonal·x̄ on the prescribed ones (matching constrained_copy).
 void prescribed_rhs(Mat K, Vec xbar, const Constraints& c, Vec b);
 
+/// The same for a product K x̄ computed beforehand (`k_xbar` may be `b`).
+void prescribed_rhs_from_product(Vec k_xbar, Vec xbar, const Constraints& c, Vec b);
+
 /// KSPSolve that throws (naming `what`, the reason in words and the iteration
 /// count) unless it converged, and also when the right-hand side or the
 /// solution holds NaN or ±inf (naming the quantity and the DOF of the model's
@@ -39,6 +42,16 @@ PetscMat constrained_copy(Mat K, const Constraints& c);
 /// preconditioned by the factorised stabilised matrix: the zero-energy modes are
 /// never factorised, and the result is the ε → 0 limit.
 PetscMat stabilised_copy(const Model& m, Mat K, Mat Kc, const Constraints& c, double eps);
+
+/// The diagonal ε·s that stabilised_copy adds (zero on prescribed rows and the
+/// control node), for stabilising a matrix in place.
+PetscVec stabilisation_shift(const Model& m, Mat K, const Constraints& c, double eps);
+
+/// The operator x ↦ P x − diag(shift) x, matrix-free: with P stabilised in
+/// place (Kc + diag(shift)) it applies Kc exactly, so one stored matrix serves
+/// as both the Krylov operator and the preconditioning matrix. Keeps references
+/// to P and shift.
+PetscMat unshifted_operator(Mat P, Vec shift);
 
 /// The linear solver for operator A with preconditioning matrix P. Defaults:
 /// CG; sparse Cholesky (MUMPS) for small systems, GAMG with the rigid-body near
