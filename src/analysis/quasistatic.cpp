@@ -37,7 +37,7 @@ struct OutsideDomain : std::domain_error {
 }  // namespace
 
 QuasiStaticSolver::QuasiStaticSolver(const Model& model, QuasiStaticSettings settings)
-    : model_(model), settings_(settings), history_(model) {
+    : model_(model), settings_(settings), history_(model), jacobian_kind_(settings.tangent) {
   assembler_ = std::make_unique<Assembler>(model_, history_);
   e0_ = PetscInt(kDofsPerNode * model_.control_node);
   for (int r = 0; r + 1 < int(model_.node_begin.size()); ++r)
@@ -191,7 +191,7 @@ void QuasiStaticSolver::residual(Vec x, Vec F) {
                         value_word(bad.value) + " at " + dof_description(model_, bad.row, DofMeaning::Displacement) +
                         (bad.row / kDofsPerNode == model_.control_node ? " (load frame)" : ""));
   LF_PETSC(MatMult(M_, x, work_));
-  if (!assembler_->assemble(work_, fint_, nullptr, settings_.tangent))
+  if (!assembler_->assemble(work_, fint_, nullptr, jacobian_kind_))
     throw OutsideDomain("a link material reported an inadmissible state");
   LF_PETSC(MatMultTranspose(M_, fint_, F));
   PetscScalar* f;
@@ -229,7 +229,7 @@ std::string QuasiStaticSolver::nonfinite_residual(Vec x, Vec F) {
 
 void QuasiStaticSolver::jacobian(Vec x, Mat J, Mat P) {
   LF_PETSC(MatMult(M_, x, work_));
-  assembler_->assemble(work_, nullptr, Kg_, settings_.tangent);
+  assembler_->assemble(work_, nullptr, Kg_, jacobian_kind_);
   Mat kr = Kr_.get();
   LF_PETSC(MatPtAP(Kg_, M_, MAT_REUSE_MATRIX, 1.0, &kr));
   LF_PETSC(MatCopy(Kr_, J, SAME_NONZERO_PATTERN));
@@ -291,37 +291,6 @@ PetscErrorCode QuasiStaticSolver::form_jacobian(SNES snes, Vec x, Mat J, Mat P, 
     SETERRQ(self->model_.comm, PETSC_ERR_LIB, "%s", e.what());
   }
   return 0;
-}
-
-bool QuasiStaticSolver::fallback_line_search(SNESConvergedReason reason, PetscInt its, long step) {
-  // Past the peak the residual is only piecewise smooth: a link switching
-  // between softening (negative tangent, (34)) and unloading along its secant
-  // puts a kink into F within one Newton step. The backtracking line search
-  // then finds no decrease of |F| along the Newton direction and shrinks the
-  // step to nothing (DIVERGED_LINE_SEARCH, or MAX_IT with λ ~ 1e-7), whatever
-  // the load step: cutting cannot help. Full Newton steps jump over the kink
-  // onto the branch the tangent predicted and converge like a semismooth
-  // Newton method; the residual test is the same, so what they accept is an
-  // equilibrium all the same. Not for failures full steps cannot mend.
-  if (line_search_ == SNESLINESEARCHBASIC || !fault_.empty()) return false;
-  if (reason != SNES_DIVERGED_LINE_SEARCH && reason != SNES_DIVERGED_MAX_IT && reason != SNES_DIVERGED_DTOL &&
-      reason != SNES_DIVERGED_LOCAL_MIN)
-    return false;
-  SNESLineSearch ls;
-  LF_PETSC(SNESGetLineSearch(snes_, &ls));
-  LF_PETSC(SNESLineSearchSetType(ls, SNESLINESEARCHBASIC));
-  LF_PETSC(SNESSetTolerances(snes_, PETSC_DEFAULT, PETSC_DEFAULT, PETSC_DEFAULT, 2 * max_it_, PETSC_DEFAULT));
-  if (notice_)
-    notice_("retry: step " + std::to_string(step) + " (" + rejection_reason(reason, its) +
-            ") with full Newton steps (line search basic)");
-  return true;
-}
-
-void QuasiStaticSolver::restore_line_search() {
-  SNESLineSearch ls;
-  LF_PETSC(SNESGetLineSearch(snes_, &ls));
-  LF_PETSC(SNESLineSearchSetType(ls, line_search_.c_str()));
-  LF_PETSC(SNESSetTolerances(snes_, PETSC_DEFAULT, PETSC_DEFAULT, PETSC_DEFAULT, max_it_, PETSC_DEFAULT));
 }
 
 std::string QuasiStaticSolver::rejection_reason(SNESConvergedReason reason, PetscInt its) const {
@@ -484,27 +453,8 @@ QuasiStaticOutcome QuasiStaticSolver::run(const std::vector<LoadSegment>& segmen
         set_control_values(x_, target, which);
         LF_PETSC(VecCopy(x_, xbar_));
       }
-      history_.rollback();
-      fault_.clear();
-      LF_PETSC(SNESSolve(snes_, nullptr, x_));
-      SNESConvergedReason reason;
-      LF_PETSC(SNESGetConvergedReason(snes_, &reason));
       PetscInt its = 0, lits = 0;
-      LF_PETSC(SNESGetIterationNumber(snes_, &its));
-      LF_PETSC(SNESGetLinearSolveIterations(snes_, &lits));
-      if (reason <= 0 && fallback_line_search(reason, its, step + 1)) {
-        // Same step, same predictor, full Newton steps (see fallback_line_search()).
-        LF_PETSC(VecCopy(xbar_, x_));
-        history_.rollback();
-        fault_.clear();
-        PetscInt its0 = its, lits0 = lits;
-        LF_PETSC(SNESSolve(snes_, nullptr, x_));
-        LF_PETSC(SNESGetConvergedReason(snes_, &reason));
-        LF_PETSC(SNESGetIterationNumber(snes_, &its));
-        LF_PETSC(SNESGetLinearSolveIterations(snes_, &lits));
-        restore_line_search();
-        its += its0, lits += lits0;
-      }
+      SNESConvergedReason reason = solve_step(step + 1, &its, &lits);
       const bool forced = settings_.control.force_cut_step == step + 1 && !forced_done;
       bool ok = reason > 0 && !forced;
       StepResult r;

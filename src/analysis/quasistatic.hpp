@@ -42,6 +42,9 @@ struct StepControl {
   int easy_iterations = 4;         ///< a step with at most this many Newton iterations is easy
   int grow_after = 2;              ///< consecutive easy steps before the step doubles
   long force_cut_step = 0;         ///< step number whose first attempt is rejected (testing); 0: none
+  /// Iteration limit of the last retry of a strain-controlled step, Newton
+  /// with the secant Jacobian (quasistatic_retry.cpp); 0: no such retry.
+  int secant_max_it = 400;
 };
 
 struct QuasiStaticSettings {
@@ -143,9 +146,17 @@ class QuasiStaticSolver {
   StepResult evaluate_state(Vec u);
   std::string nonfinite_residual(Vec x, Vec F);
   std::string rejection_reason(SNESConvergedReason reason, PetscInt its) const;
+  /// One step from the predictor in x_ (= xbar_): SNES, then the retries of
+  /// quasistatic_retry.cpp (full Newton steps; the secant Jacobian) while the
+  /// failure is one they can mend. Returns the last reason; its, lits sum all
+  /// attempts.
+  SNESConvergedReason solve_step(long step, PetscInt* its, PetscInt* lits);
+  SNESConvergedReason attempt(PetscInt* its, PetscInt* lits);
   /// After a failed attempt: switch to full Newton steps for one retry of the
   /// same step (true), or say that a retry would not help (false).
   bool fallback_line_search(SNESConvergedReason reason, PetscInt its, long step);
+  /// After full steps failed too: switch to the secant Jacobian (true), or not.
+  bool fallback_secant(SNESConvergedReason reason, PetscInt its, long step);
   void restore_line_search();
 
   const Model& model_;
@@ -172,6 +183,7 @@ class QuasiStaticSolver {
   std::string fault_;
   std::string line_search_;  // the SNES line search type in use (after options)
   PetscInt max_it_ = 25;     // the SNES iteration limit in use (after options)
+  TangentKind jacobian_kind_ = TangentKind::Consistent;  // settings_.tangent, but Secant in that retry
   std::function<void(const std::string&)> notice_;
 };
 

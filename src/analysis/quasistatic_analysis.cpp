@@ -34,6 +34,11 @@ ParamSpec params() {
   s.integer("max_step", "largest step as a multiple of the nominal increment (a power of 2)").min(1).value(1);
   s.integer("easy_its", "a step with at most this many Newton iterations counts as easy").min(1).value(4);
   s.integer("grow_after", "consecutive easy steps before the step doubles").min(1).value(2);
+  s.integer("secant_its",
+            "iteration limit of the last retry of a strain-controlled step that Newton could not solve: the "
+            "secant Jacobian (0: no such retry)")
+      .min(0)
+      .value(400);
   s.real("stop_ratio", "stop a loading segment once |S_load| < stop_ratio x its peak (0: run to the target)")
       .min(0.0)
       .max(1.0)
@@ -250,6 +255,7 @@ std::unique_ptr<AnalysisRunner> prepare(const ModelInput& in) {
   s.control.max_factor = double(p.integer("max_step"));
   s.control.easy_iterations = int(p.integer("easy_its"));
   s.control.grow_after = int(p.integer("grow_after"));
+  s.control.secant_max_it = int(p.integer("secant_its"));
   s.control.force_cut_step = p.integer("force_cut_step");
   s.stop_ratio = p.real("stop_ratio");
   s.separated_ratio = p.real("separated_ratio");

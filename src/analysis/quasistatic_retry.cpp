@@ -1,0 +1,114 @@
+// The retries of one quasi-static step (quasistatic.hpp): what is tried, in
+// order, before the step is cut.
+//  1. Newton with the line search in use (backtracking by default) and the
+//     consistent tangent;
+//  2. the same with full Newton steps (kinks of the damage law, see
+//     fallback_line_search());
+//  3. under strain control, Newton with the secant Jacobian (fallback_secant()).
+// Every attempt starts from the same predictor (xbar_) and is judged by the
+// same residual test, so whichever converges has found an equilibrium of the
+// same step; only the way there differs.
+#include "analysis/quasistatic.hpp"
+
+namespace linkfem {
+
+SNESConvergedReason QuasiStaticSolver::attempt(PetscInt* its, PetscInt* lits) {
+  LF_PETSC(VecCopy(xbar_, x_));
+  history_.rollback();
+  fault_.clear();
+  LF_PETSC(SNESSolve(snes_, nullptr, x_));
+  SNESConvergedReason reason;
+  PetscInt n = 0, l = 0;
+  LF_PETSC(SNESGetConvergedReason(snes_, &reason));
+  LF_PETSC(SNESGetIterationNumber(snes_, &n));
+  LF_PETSC(SNESGetLinearSolveIterations(snes_, &l));
+  *its += n, *lits += l;
+  return reason;
+}
+
+SNESConvergedReason QuasiStaticSolver::solve_step(long step, PetscInt* its, PetscInt* lits) {
+  *its = 0, *lits = 0;
+  PetscInt n0 = 0;
+  SNESConvergedReason reason = attempt(its, lits);
+  if (reason <= 0 && fallback_line_search(reason, *its, step)) {
+    n0 = *its;
+    reason = attempt(its, lits);
+    restore_line_search();
+  }
+  if (reason <= 0 && fallback_secant(reason, *its - n0, step)) {
+    reason = attempt(its, lits);
+    jacobian_kind_ = settings_.tangent;
+    restore_line_search();
+  }
+  return reason;
+}
+
+bool QuasiStaticSolver::fallback_line_search(SNESConvergedReason reason, PetscInt its, long step) {
+  // Past the peak the residual is only piecewise smooth: a link switching
+  // between softening (negative tangent, (34)) and unloading along its secant
+  // puts a kink into F within one Newton step. The backtracking line search
+  // then finds no decrease of |F| along the Newton direction and shrinks the
+  // step to nothing (DIVERGED_LINE_SEARCH, or MAX_IT with λ ~ 1e-7), whatever
+  // the load step: cutting cannot help. Full Newton steps jump over the kink
+  // onto the branch the tangent predicted and converge like a semismooth
+  // Newton method; the residual test is the same, so what they accept is an
+  // equilibrium all the same. Not for failures full steps cannot mend.
+  if (line_search_ == SNESLINESEARCHBASIC || !fault_.empty()) return false;
+  if (reason != SNES_DIVERGED_LINE_SEARCH && reason != SNES_DIVERGED_MAX_IT && reason != SNES_DIVERGED_DTOL &&
+      reason != SNES_DIVERGED_LOCAL_MIN)
+    return false;
+  SNESLineSearch ls;
+  LF_PETSC(SNESGetLineSearch(snes_, &ls));
+  LF_PETSC(SNESLineSearchSetType(ls, SNESLINESEARCHBASIC));
+  LF_PETSC(SNESSetTolerances(snes_, PETSC_DEFAULT, PETSC_DEFAULT, PETSC_DEFAULT, 2 * max_it_, PETSC_DEFAULT));
+  if (notice_)
+    notice_("retry: step " + std::to_string(step) + " (" + rejection_reason(reason, its) +
+            ") with full Newton steps (line search basic)");
+  return true;
+}
+
+void QuasiStaticSolver::restore_line_search() {
+  SNESLineSearch ls;
+  LF_PETSC(SNESGetLineSearch(snes_, &ls));
+  LF_PETSC(SNESLineSearchSetType(ls, line_search_.c_str()));
+  LF_PETSC(SNESSetTolerances(snes_, PETSC_DEFAULT, PETSC_DEFAULT, PETSC_DEFAULT, max_it_, PETSC_DEFAULT));
+}
+
+bool QuasiStaticSolver::fallback_secant(SNESConvergedReason reason, PetscInt its, long step) {
+  // Near separation (measured at 3-10 % of the peak in tension, the rotation
+  // study's material): the links across the crack all sit at the kink of (34)
+  // between softening (tangent −σ_N/ε_f < 0) and unloading along the secant
+  // ((1 − ω) k_N > 0), and the crack faces slide (large free E_xy) on links at
+  // their shear cap, whose tangent is zero along the slip. The consistent
+  // Jacobian is then nearly singular and wrong on one side of each kink:
+  // Newton overshoots by ~10x (the line search keeps λ ≈ 0.1, then stalls at
+  // 1e-3), full steps cycle, and no step size helps (1/1024 of the nominal
+  // increment fails too). The secant Jacobian (damaged secant (1 − ω) k_N in
+  // the normal direction, k_S c/|σ_trial| in shear) is positive on both sides
+  // of every kink: the iteration converges only linearly but does not cycle
+  // (with full steps; a backtracking line search stalls with it too, measured).
+  // Under strain control only: with the dissipation constraint the secant
+  // iteration drifts away (measured), and that control falls back to the
+  // driven strain by itself when it cannot go on.
+  if (settings_.control.secant_max_it <= 0 || dissipation_ || !fault_.empty() ||
+      settings_.tangent != TangentKind::Consistent)
+    return false;
+  if (reason != SNES_DIVERGED_LINE_SEARCH && reason != SNES_DIVERGED_MAX_IT && reason != SNES_DIVERGED_DTOL &&
+      reason != SNES_DIVERGED_LOCAL_MIN)
+    return false;
+  // Full steps: the secant iteration (x ← x − K_s⁻¹ F) is a fixed-point
+  // iteration; a backtracking search on |F| stalls at the kinks as Newton's did.
+  jacobian_kind_ = TangentKind::Secant;
+  SNESLineSearch ls;
+  LF_PETSC(SNESGetLineSearch(snes_, &ls));
+  LF_PETSC(SNESLineSearchSetType(ls, SNESLINESEARCHBASIC));
+  LF_PETSC(SNESSetTolerances(snes_, PETSC_DEFAULT, PETSC_DEFAULT, PETSC_DEFAULT,
+                             PetscInt(settings_.control.secant_max_it), PETSC_DEFAULT));
+  if (notice_)
+    notice_("retry: step " + std::to_string(step) + " (" + rejection_reason(reason, its) +
+            ") with the secant Jacobian (up to " + std::to_string(settings_.control.secant_max_it) +
+            " iterations)");
+  return true;
+}
+
+}  // namespace linkfem
