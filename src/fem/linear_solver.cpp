@@ -224,6 +224,26 @@ static void default_gamg_eigen_estimate(KSP ksp) {
   if (!set) LF_PETSC(PetscOptionsSetValue(nullptr, name.c_str(), "50"));
 }
 
+/// GAMG aggregates on the graph of the matrix; with PETSc's default threshold
+/// every entry is an edge, however weak. Dropping the edges below 1 % of the
+/// (scaled) diagonal gives aggregates that follow the stiff links: at N = 3.2·10⁴,
+/// I_R = 1.1 CG needs 13 iterations per load case instead of 30, and at N = 10⁵
+/// 14 instead of 34; the set-up costs about as much (thresholds of 0.001–0.05
+/// all gave 13–14 iterations; bench/RESULTS.md).
+/// (Read by KSPSetFromOptions, which has run: set through the API.)
+static void default_gamg_threshold(KSP ksp) {
+  const char* prefix = nullptr;
+  LF_PETSC(KSPGetOptionsPrefix(ksp, &prefix));
+  const std::string name = std::string("-") + (prefix ? prefix : "") + "pc_gamg_threshold";
+  PetscBool set = PETSC_FALSE;
+  LF_PETSC(PetscOptionsHasName(nullptr, nullptr, name.c_str(), &set));
+  if (set) return;
+  PC pc;
+  LF_PETSC(KSPGetPC(ksp, &pc));
+  PetscReal threshold = 0.01;
+  LF_PETSC(PCGAMGSetThreshold(pc, &threshold, 1));
+}
+
 PetscKSP make_linear_solver(const Model& m, Mat A, Mat P, std::string* description) {
   PetscKSP ksp;
   LF_PETSC(KSPCreate(m.comm, ksp.out()));
@@ -256,7 +276,10 @@ PetscKSP make_linear_solver(const Model& m, Mat A, Mat P, std::string* descripti
   // Read when the preconditioner is set up, so setting it now is in time.
   PetscBool is_gamg = PETSC_FALSE;
   LF_PETSC(PetscObjectTypeCompare((PetscObject)pc, PCGAMG, &is_gamg));
-  if (is_gamg) default_gamg_eigen_estimate(ksp);
+  if (is_gamg) {
+    default_gamg_eigen_estimate(ksp);
+    default_gamg_threshold(ksp);
+  }
   if (description) {
     KSPType kt;
     PCType pt;

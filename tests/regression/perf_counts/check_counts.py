@@ -21,7 +21,9 @@ import numpy as np
 exe, packing, out = sys.argv[1:4]
 packing = os.path.abspath(packing)
 RATIO = 1.05
-BASELINE = {"direct": 2, "gamg": 25}  # iterations per load case measured when this test was written
+# Iterations per load case, measured: GAMG took 25 with PETSc's default graph
+# threshold and 17 with LinkFEM's default 0.01 (src/fem/linear_solver.cpp).
+BASELINE = {"direct": 2, "gamg": 17}
 
 os.makedirs(out, exist_ok=True)
 deck = os.path.join(out, "counts.in")
