@@ -9,7 +9,10 @@ the load against the cell) in uniaxial tension and in pure shear, and writes
   FIGS/rotation_damage_<mode>_<angle>.png (links with omega > 0.9 at the end of the
     run, 3-D, like figs. 19, 21) for the first and last angle.
 usage: plot_rotation_study.py --linkfem EXE [--out DIR] [--figures DIR] [--angles 0 15 30 45]
-       [--packing FILE] [--steps N] [-j 2]"""
+       [--packing FILE] [--steps N] [--tension-strain E] [--shear-strain G] [--stop-ratio R]
+       [--plot-only] [-j 2]
+--plot-only draws from the runs already in OUT (each case's exit code read from
+OUT/<mode>_<angle>/rc.txt) instead of running them."""
 import argparse
 import concurrent.futures as cf
 import csv
@@ -30,26 +33,36 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 
 
-def deck_text(mode, angle, outdir, packing, steps):
+def deck_text(mode, angle, outdir, packing, steps, strain, stop_ratio):
     with open(os.path.join(ROOT, "inputs", "rotation_study.in")) as f:
         text = f.read()
     text = text.replace('"packings/yade_N400.txt"', f'"{os.path.abspath(packing)}"')
-    load = (f"Load uniaxial angles {angle} 0 strain 1.5e-3 steps {steps}" if mode == "tension"
-            else f"Load shear angle {angle} strain 3e-3 steps {steps}")
+    if stop_ratio is not None:
+        text = re.sub(r"stop_ratio \S+", f"stop_ratio {stop_ratio:g}", text)
+    load = (f"Load uniaxial angles {angle} 0 strain {strain[mode]:g} steps {steps}" if mode == "tension"
+            else f"Load shear angle {angle} strain {strain[mode]:g} steps {steps}")
     text = re.sub(r"^Load .*$", load, text, flags=re.M)
     return re.sub(r'^Output dir .*$', f'Output dir "{outdir}"', text, flags=re.M)
 
 
-def run_case(exe, mode, angle, out, packing, steps):
+def run_case(exe, mode, angle, out, packing, steps, strain, stop_ratio):
     d = os.path.join(out, f"{mode}_{angle:g}")
     os.makedirs(d, exist_ok=True)
     deck = os.path.join(d, "case.in")
     with open(deck, "w") as f:
-        f.write(deck_text(mode, angle, d, packing, steps))
+        f.write(deck_text(mode, angle, d, packing, steps, strain, stop_ratio))
     p = subprocess.run([exe, deck], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     with open(os.path.join(d, "log.txt"), "w") as f:
         f.write(p.stdout)
+    with open(os.path.join(d, "rc.txt"), "w") as f:
+        f.write(f"rc={p.returncode}\n")
     return mode, angle, d, p.returncode
+
+
+def earlier_case(mode, angle, out):
+    d = os.path.join(out, f"{mode}_{angle:g}")
+    with open(os.path.join(d, "rc.txt")) as f:
+        return mode, angle, d, int(re.search(r"rc=(\d+)", f.read()).group(1))
 
 
 def read_steps(path):
@@ -67,19 +80,28 @@ def last_links(d):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("--linkfem", required=True)
+    ap.add_argument("--linkfem", help="the linkfem executable (not needed with --plot-only)")
     ap.add_argument("--out", default="out/rotation")
     ap.add_argument("--figures", default=os.path.join(ROOT, "docs", "figures"))
     ap.add_argument("--angles", type=float, nargs="+", default=[0, 15, 30, 45])
     ap.add_argument("--modes", nargs="+", default=["tension", "shear"])
     ap.add_argument("--packing", default=os.path.join(ROOT, "inputs", "packings", "yade_N400.txt"))
     ap.add_argument("--steps", type=int, default=75, help="nominal increments to the final strain")
+    ap.add_argument("--tension-strain", type=float, default=1.5e-3, help="final driven strain in tension")
+    ap.add_argument("--shear-strain", type=float, default=3e-3, help="final driven shear in shear")
+    ap.add_argument("--stop-ratio", type=float, default=None, help="stop_ratio (default: the deck's, 0.2)")
+    ap.add_argument("--plot-only", action="store_true", help="draw from the runs already in OUT")
     ap.add_argument("-j", type=int, default=2)
     a = ap.parse_args()
     os.makedirs(a.figures, exist_ok=True)
     cases = [(m, ang) for m in a.modes for ang in a.angles]
-    with cf.ThreadPoolExecutor(a.j) as ex:
-        results = list(ex.map(lambda c: run_case(a.linkfem, c[0], c[1], a.out, a.packing, a.steps), cases))
+    strain = {"tension": a.tension_strain, "shear": a.shear_strain}
+    if a.plot_only:
+        results = [earlier_case(m, ang, a.out) for m, ang in cases]
+    else:
+        with cf.ThreadPoolExecutor(a.j) as ex:
+            results = list(ex.map(lambda c: run_case(a.linkfem, c[0], c[1], a.out, a.packing, a.steps, strain,
+                                                     a.stop_ratio), cases))
     summary = {}
     for mode in a.modes:
         fig, ax = plt.subplots(figsize=(6, 4.2))
