@@ -1,0 +1,62 @@
+"""Uniaxial tension along x of the N = 100 test cell with the material of
+inputs/rotation_study.in (c0 = 2e-4: the shear cap is small, the crack faces
+slide), run with the default solver settings to the target strain 3e-3.
+Before the secant retry (quasistatic_retry.cpp) this deck stopped at 2.8 % of
+the peak with exit 4: near separation Newton cycles at the kinks of (34) and
+along the slip of capped links, for every step size. Checks:
+  1. exit 0, and the run ends with |S_load| < 3 % of its peak (measured: 1.6 %
+     at the target strain), after the peak, with damage present;
+  2. the secant retry was what got it there (the log names it), so the test
+     fails if that retry is removed or never reached;
+  3. mixed control: the five free stresses S_yy..S_xy stayed at zero at every
+     step (a lost constraint shows at ~1e-6 x peak; the tolerance allows 1e-9);
+  4. energy: the trapezoid of S_load dE_load from steps.csv equals the
+     program's dissipated + stored energy (equal when the free stresses are
+     zero), and the dissipated energy is at least the links' own damage
+     dissipation sum A L D(kappa) / V of their final kappa (from the VTK file,
+     integrated here; 2 %: the trapezoid rule in the steps).
+usage: check_brittle.py LINKFEM DATA_DIR OUT_DIR"""
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "qs_common"))
+from qs_tools import check, links_damage_dissipation, read_steps, run, write_deck  # noqa: E402
+
+exe, data, out = sys.argv[1:4]
+packing = os.path.join(data, "yade_N100_s1.txt")
+KN, KS, EPS0, EPSF, C0 = 1.0, 0.25, 1e-4, 5e-4, 2e-4
+deck = os.path.join(out, "brittle.in")
+write_deck(deck, f"""Analysis quasistatic stop_ratio 0.01 vtk_every 0 checkpoint_every 0
+Packing file "{packing}"
+Links ratio 1.05 material 1
+Material 1 LinkDamagePlastic kn {KN} ks {KS} eps0 {EPS0} epsf {EPSF} c0 {C0}
+Load uniaxial angles 0 0 strain 3e-3 steps 150
+Output dir "{out}/qs"
+""")
+if os.path.exists(os.path.join(out, "qs", "steps.csv")):
+    os.remove(os.path.join(out, "qs", "steps.csv"))
+log = run([exe, deck])
+s = read_steps(os.path.join(out, "qs", "steps.csv"))
+ok = True
+S, E = s["S_load"], s["E_load"]
+i = int(np.argmax(S))
+peak = S[i]
+ok &= check("near separation", S[-1] < 0.03 * peak and i < len(S) - 1 and s["n_damaged"][-1] > 0,
+            f"end S_load = {S[-1]:.3e} = {S[-1] / peak:.4f} x peak {peak:.4e} at E_load = {E[-1]:.4e}, "
+            f"{len(S)} steps")
+ok &= check("secant retry used", "with the secant Jacobian" in log, "the log names the retry")
+free = np.max(np.abs(np.column_stack([s[k] for k in ("S_yy", "S_zz", "S_yz", "S_zx", "S_xy")])))
+ok &= check("free stresses zero", free < 1e-9 * peak, f"max |S_free| = {free:.2e} (peak {peak:.3e})")
+E0 = np.concatenate([[0.0], E])
+S0 = np.concatenate([[0.0], S])
+W = float(np.sum(0.5 * (S0[1:] + S0[:-1]) * np.diff(E0)))
+stored, dis = s["w_stored"][-1], s["dissipated"][-1]
+rel = abs(dis + stored - W) / W
+ok &= check("dissipated + stored = area under the curve", rel < 1e-7,
+            f"dissipated = {dis:.9e}, stored = {stored:.3e}, W = {W:.9e}, rel. diff {rel:.1e}")
+local = links_damage_dissipation(out, packing, KN, EPS0, EPSF)
+ok &= check("dissipated >= damage dissipation of the links", dis >= 0.98 * local,
+            f"dissipated {dis:.6e}, sum A L D(kappa)/V = {local:.6e}")
+sys.exit(0 if ok else 1)
