@@ -207,6 +207,31 @@ static PetscNullSpace rigid_body_modes(const Model& m, Mat P) {
   return nsp;
 }
 
+/// Sets option `name` under the KSP's prefix to `value` unless the user gave it.
+static void default_option(KSP ksp, const char* name, const char* value) {
+  const char* prefix = nullptr;
+  LF_PETSC(KSPGetOptionsPrefix(ksp, &prefix));
+  const std::string full = std::string("-") + (prefix ? prefix : "") + name;
+  PetscBool set = PETSC_FALSE;
+  LF_PETSC(PetscOptionsHasName(nullptr, nullptr, full.c_str(), &set));
+  if (!set) LF_PETSC(PetscOptionsSetValue(nullptr, full.c_str(), value));
+}
+
+/// GAMG's coarsening, tuned on the packings of bench/RESULTS.md (CG iterations
+/// per load case and set-up work from -log_view, N = 10⁵, I_R = 1.05):
+/// - Graph threshold 0.01 (PETSc: 0, every entry an edge, however weak):
+///   aggregates then follow the stiff links; 33 → 14 iterations (13 instead of
+///   30 at N = 3.2·10⁴, I_R = 1.1), but smaller aggregates make the Galerkin
+///   products dearer (set-up 19 → 23 s).
+/// - Squared graph on the first two levels (PETSc: one): larger aggregates
+///   again; set-up 23 → 12 s for 15 iterations.
+/// Together: set-up + solves 59 → 28 s. Options the user gives win. Both are
+/// read by KSPSetFromOptions, so they go into the options database before it.
+static void default_gamg_coarsening(KSP ksp) {
+  default_option(ksp, "pc_gamg_threshold", "0.01");
+  default_option(ksp, "pc_gamg_square_graph", "2");
+}
+
 /// GAMG's Chebyshev smoothers take λ_max of D⁻¹P from the Krylov estimate made
 /// while smoothing the prolongators, 10 iterations by default. With soft shear
 /// (k_S/k_N = 10⁻³, I_R = 1.05, N ≥ 3200) ten iterations underestimate it by
@@ -215,34 +240,7 @@ static PetscNullSpace rigid_body_modes(const Model& m, Mat P) {
 /// converge the estimate (cost: a few fine-level products in the set-up); more is
 /// not better: at 200 the estimating CG broke down (DIVERGED_PC_FAILED) on the
 /// same cell. A value the user gives (-pc_gamg_esteig_ksp_max_it) wins.
-static void default_gamg_eigen_estimate(KSP ksp) {
-  const char* prefix = nullptr;
-  LF_PETSC(KSPGetOptionsPrefix(ksp, &prefix));
-  const std::string name = std::string("-") + (prefix ? prefix : "") + "pc_gamg_esteig_ksp_max_it";
-  PetscBool set = PETSC_FALSE;
-  LF_PETSC(PetscOptionsHasName(nullptr, nullptr, name.c_str(), &set));
-  if (!set) LF_PETSC(PetscOptionsSetValue(nullptr, name.c_str(), "50"));
-}
-
-/// GAMG aggregates on the graph of the matrix; with PETSc's default threshold
-/// every entry is an edge, however weak. Dropping the edges below 1 % of the
-/// (scaled) diagonal gives aggregates that follow the stiff links: at N = 3.2·10⁴,
-/// I_R = 1.1 CG needs 13 iterations per load case instead of 30, and at N = 10⁵
-/// 14 instead of 34; the set-up costs about as much (thresholds of 0.001–0.05
-/// all gave 13–14 iterations; bench/RESULTS.md).
-/// (Read by KSPSetFromOptions, which has run: set through the API.)
-static void default_gamg_threshold(KSP ksp) {
-  const char* prefix = nullptr;
-  LF_PETSC(KSPGetOptionsPrefix(ksp, &prefix));
-  const std::string name = std::string("-") + (prefix ? prefix : "") + "pc_gamg_threshold";
-  PetscBool set = PETSC_FALSE;
-  LF_PETSC(PetscOptionsHasName(nullptr, nullptr, name.c_str(), &set));
-  if (set) return;
-  PC pc;
-  LF_PETSC(KSPGetPC(ksp, &pc));
-  PetscReal threshold = 0.01;
-  LF_PETSC(PCGAMGSetThreshold(pc, &threshold, 1));
-}
+static void default_gamg_eigen_estimate(KSP ksp) { default_option(ksp, "pc_gamg_esteig_ksp_max_it", "50"); }
 
 PetscKSP make_linear_solver(const Model& m, Mat A, Mat P, std::string* description) {
   PetscKSP ksp;
@@ -272,13 +270,13 @@ PetscKSP make_linear_solver(const Model& m, Mat A, Mat P, std::string* descripti
   // The near null space serves GAMG whether it is the default or chosen with -pc_type.
   PetscNullSpace nsp = rigid_body_modes(m, P);
   LF_PETSC(MatSetNearNullSpace(P, nsp));
+  default_gamg_coarsening(ksp);  // whether GAMG is the default or chosen with -pc_type
   LF_PETSC(KSPSetFromOptions(ksp));
   // Read when the preconditioner is set up, so setting it now is in time.
   PetscBool is_gamg = PETSC_FALSE;
   LF_PETSC(PetscObjectTypeCompare((PetscObject)pc, PCGAMG, &is_gamg));
   if (is_gamg) {
     default_gamg_eigen_estimate(ksp);
-    default_gamg_threshold(ksp);
   }
   if (description) {
     KSPType kt;
