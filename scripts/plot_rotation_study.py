@@ -7,10 +7,11 @@ the load against the cell) in uniaxial tension and in pure shear, and writes
     broken per case), and the PNGs
   FIGS/rotation_tension.png, FIGS/rotation_shear.png (curves, like figs. 18, 20),
   FIGS/rotation_damage_<mode>_<angle>.png (links with omega > 0.9 at the end of the
-    run, 3-D, like figs. 19, 21) for the first and last angle.
+    run, 3-D, like figs. 19, 21) for the first and last angle;
+  --suffix S names them rotation_tension<S>.png, ... (a second set, e.g. another N).
 usage: plot_rotation_study.py --linkfem EXE [--out DIR] [--figures DIR] [--angles 0 15 30 45]
        [--packing FILE] [--steps N] [--tension-strain E] [--shear-strain G] [--stop-ratio R]
-       [--plot-only] [-j 2]
+       [--suffix S] [--plot-only] [-j 2]
 --plot-only draws from the runs already in OUT (each case's exit code read from
 OUT/<mode>_<angle>/rc.txt) instead of running them."""
 import argparse
@@ -90,6 +91,7 @@ def main():
     ap.add_argument("--tension-strain", type=float, default=1.5e-3, help="final driven strain in tension")
     ap.add_argument("--shear-strain", type=float, default=3e-3, help="final driven shear in shear")
     ap.add_argument("--stop-ratio", type=float, default=None, help="stop_ratio (default: the deck's, 0.2)")
+    ap.add_argument("--suffix", default="", help="appended to the figures' names (rotation_tension<S>.png, ...)")
     ap.add_argument("--plot-only", action="store_true", help="draw from the runs already in OUT")
     ap.add_argument("-j", type=int, default=2)
     a = ap.parse_args()
@@ -127,7 +129,7 @@ def main():
         ax.legend(title="angle")
         ax.grid(alpha=0.3)
         fig.tight_layout()
-        fig.savefig(os.path.join(a.figures, f"rotation_{mode}.png"), dpi=120)
+        fig.savefig(os.path.join(a.figures, f"rotation_{mode}{a.suffix}.png"), dpi=120)
         plt.close(fig)
         for ang in (a.angles[0], a.angles[-1]):
             d = os.path.join(a.out, f"{mode}_{ang:g}")
@@ -145,7 +147,7 @@ def main():
             ax3.set_title(f"{mode} {ang:g}°: links with ω > 0.9 at the end")
             ax3.set_xlabel("x"); ax3.set_ylabel("y"); ax3.set_zlabel("z")
             fig.tight_layout()
-            fig.savefig(os.path.join(a.figures, f"rotation_damage_{mode}_{ang:g}.png"), dpi=110)
+            fig.savefig(os.path.join(a.figures, f"rotation_damage_{mode}_{ang:g}{a.suffix}.png"), dpi=110)
             plt.close(fig)
     with open(os.path.join(a.out, "summary.json"), "w") as f:
         json.dump(summary, f, indent=1)
