@@ -10,6 +10,15 @@
 /// K, the reactions e_iᵀ K x = (K e_i)·x. It is freed once they are taken
 /// (kept, with reuse, for its pattern).
 ///
+/// A k_S/k_N sweep changes only the link materials: the link graph, the DOF
+/// layout and so the nonzero patterns stay. With reuse on, a later set-up
+/// refills the values of the same matrices (no second preallocation) and hands
+/// them to the same KSP, so the solver redoes only what depends on the values:
+/// MUMPS keeps its symbolic Cholesky analysis and refactorises numerically;
+/// GAMG rebuilds its hierarchy unless -pc_gamg_reuse_interpolation true keeps
+/// the prolongators (another preconditioner: results then move within the
+/// solver's tolerance, ~1e-10). By default the values, and so the results, are
+/// bit for bit those of a set-up from scratch.
 #include <string>
 
 #include "fem/assembler.hpp"

@@ -12,6 +12,15 @@
 
 namespace linkfem {
 
+namespace {
+/// Newton ran but did not get there (no domain error, no NaN): the failures
+/// another way of iterating from the same predictor may mend.
+bool stalled_newton(SNESConvergedReason reason) {
+  return reason == SNES_DIVERGED_LINE_SEARCH || reason == SNES_DIVERGED_MAX_IT || reason == SNES_DIVERGED_DTOL ||
+         reason == SNES_DIVERGED_LOCAL_MIN;
+}
+}  // namespace
+
 SNESConvergedReason QuasiStaticSolver::attempt(PetscInt* its, PetscInt* lits) {
   LF_PETSC(VecCopy(xbar_, x_));
   history_.rollback();
@@ -54,9 +63,7 @@ bool QuasiStaticSolver::fallback_line_search(SNESConvergedReason reason, PetscIn
   // Newton method; the residual test is the same, so what they accept is an
   // equilibrium all the same. Not for failures full steps cannot mend.
   if (line_search_ == SNESLINESEARCHBASIC || !fault_.empty()) return false;
-  if (reason != SNES_DIVERGED_LINE_SEARCH && reason != SNES_DIVERGED_MAX_IT && reason != SNES_DIVERGED_DTOL &&
-      reason != SNES_DIVERGED_LOCAL_MIN)
-    return false;
+  if (!stalled_newton(reason)) return false;
   SNESLineSearch ls;
   LF_PETSC(SNESGetLineSearch(snes_, &ls));
   LF_PETSC(SNESLineSearchSetType(ls, SNESLINESEARCHBASIC));
@@ -93,9 +100,7 @@ bool QuasiStaticSolver::fallback_secant(SNESConvergedReason reason, PetscInt its
   if (settings_.control.secant_max_it <= 0 || dissipation_ || !fault_.empty() ||
       settings_.tangent != TangentKind::Consistent)
     return false;
-  if (reason != SNES_DIVERGED_LINE_SEARCH && reason != SNES_DIVERGED_MAX_IT && reason != SNES_DIVERGED_DTOL &&
-      reason != SNES_DIVERGED_LOCAL_MIN)
-    return false;
+  if (!stalled_newton(reason)) return false;
   // Full steps: the secant iteration (x ← x − K_s⁻¹ F) is a fixed-point
   // iteration; a backtracking search on |F| stalls at the kinks as Newton's did.
   jacobian_kind_ = TangentKind::Secant;

@@ -275,9 +275,7 @@ PetscKSP make_linear_solver(const Model& m, Mat A, Mat P, std::string* descripti
   // Read when the preconditioner is set up, so setting it now is in time.
   PetscBool is_gamg = PETSC_FALSE;
   LF_PETSC(PetscObjectTypeCompare((PetscObject)pc, PCGAMG, &is_gamg));
-  if (is_gamg) {
-    default_gamg_eigen_estimate(ksp);
-  }
+  if (is_gamg) default_gamg_eigen_estimate(ksp);
   if (description) {
     KSPType kt;
     PCType pt;

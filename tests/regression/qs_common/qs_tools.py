@@ -56,6 +56,32 @@ def check(name, ok, detail):
     return bool(ok)
 
 
+def check_free_stresses_zero(s, peak):
+    """Mixed control along x: S_yy..S_xy stayed at zero at every step. Their
+    residual tolerance is ~1e-13 here; 1e-9 x peak leaves room and still
+    catches a lost constraint (~1e-6 x peak)."""
+    free = np.max(np.abs(np.column_stack([s[k] for k in ("S_yy", "S_zz", "S_yz", "S_zx", "S_xy")])))
+    return check("free stresses zero", free < 1e-9 * peak, f"max |S_free| = {free:.2e} (peak {peak:.3e})")
+
+
+def area_under_curve(s):
+    """W = trapezoid sum of S_load dE_load from the origin over steps.csv (the
+    free pairs left out: their stresses are zero)."""
+    E0 = np.concatenate([[0.0], s["E_load"]])
+    S0 = np.concatenate([[0.0], s["S_load"]])
+    return float(np.sum(0.5 * (S0[1:] + S0[:-1]) * np.diff(E0)))
+
+
+def check_energy_balance(s, W):
+    """The program's dissipated + stored energy at the end equals W (its w_ext
+    sums S.dE over all six pairs: equal when the free stresses are zero);
+    steps.csv prints 13 significant digits."""
+    stored, dis = s["w_stored"][-1], s["dissipated"][-1]
+    rel = abs(dis + stored - W) / W
+    return check("dissipated + stored = area under the curve", rel < 1e-7,
+                 f"dissipated = {dis:.9e}, stored = {stored:.3e}, W = {W:.9e}, rel. diff {rel:.1e}")
+
+
 def damage_dissipation(k, kn, eps0, epsf, samples=20001):
     """Energy per unit volume a link dissipates by damage up to kappa = k under
     the exponential law (MODEL.md (34)): D(k) = int 1/2 k_N kappa^2 d omega,

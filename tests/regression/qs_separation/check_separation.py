@@ -22,7 +22,8 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "qs_common"))
-from qs_tools import check, links_damage_dissipation, read_steps, run, write_deck  # noqa: E402
+from qs_tools import (area_under_curve, check, check_energy_balance, check_free_stresses_zero,  # noqa: E402
+                      links_damage_dissipation, read_steps, run, write_deck)
 
 exe, data, out = sys.argv[1:4]
 packing = os.path.join(data, "yade_N100_s1.txt")
@@ -46,23 +47,16 @@ peak = S[i]
 ok &= check("separated", S[-1] < 0.02 * peak and i < len(S) - 1 and s["n_damaged"][-1] > 0,
             f"end S_load = {S[-1]:.3e} = {S[-1] / peak:.4f} x peak {peak:.4e} after {len(S)} steps")
 
-# 2. Free stresses: the residual tolerance of those rows is 1e-10 k_N A eps_max
-# / V ~ 1e-13 here; 1e-9 x peak leaves room and still catches a lost constraint.
-free = np.max(np.abs(np.column_stack([s[k] for k in ("S_yy", "S_zz", "S_yz", "S_zx", "S_xy")])))
-ok &= check("free stresses zero", free < 1e-9 * peak, f"max |S_free| = {free:.2e} (peak {peak:.3e})")
+# 2. Free stresses.
+ok &= check_free_stresses_zero(s, peak)
 
 # 3. Energy.
-E0 = np.concatenate([[0.0], E])
-S0 = np.concatenate([[0.0], S])
-W = float(np.sum(0.5 * (S0[1:] + S0[:-1]) * np.diff(E0)))
+W = area_under_curve(s)
 local = links_damage_dissipation(out, packing, KN, EPS0, EPSF)
 stored = s["w_stored"][-1]
 dis = s["dissipated"][-1]
 ok &= check("stored energy small at the end", stored < 0.01 * W, f"w_stored = {stored:.3e}, W = {W:.6e}")
-# steps.csv prints 13 significant digits; the free pairs add < 1e-9 x peak x strain.
-rel = abs(dis + stored - W) / W
-ok &= check("dissipated + stored = area under the curve", rel < 1e-7,
-            f"dissipated = {dis:.9e}, stored = {stored:.3e}, W = {W:.9e}, rel. diff {rel:.1e}")
+ok &= check_energy_balance(s, W)
 # The link integral uses 20001 points per link (converged to < 1e-6); the
 # trapezoidal rule in the steps is the other side's quadrature error, 2 % as
 # in qs_tension.

@@ -22,7 +22,8 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "qs_common"))
-from qs_tools import check, links_damage_dissipation, read_steps, run, write_deck  # noqa: E402
+from qs_tools import (area_under_curve, check, check_energy_balance, check_free_stresses_zero,  # noqa: E402
+                      links_damage_dissipation, read_steps, run, write_deck)
 
 exe, data, out = sys.argv[1:4]
 packing = os.path.join(data, "yade_N100_s1.txt")
@@ -47,15 +48,9 @@ ok &= check("near separation", S[-1] < 0.03 * peak and i < len(S) - 1 and s["n_d
             f"end S_load = {S[-1]:.3e} = {S[-1] / peak:.4f} x peak {peak:.4e} at E_load = {E[-1]:.4e}, "
             f"{len(S)} steps")
 ok &= check("secant retry used", "with the secant Jacobian" in log, "the log names the retry")
-free = np.max(np.abs(np.column_stack([s[k] for k in ("S_yy", "S_zz", "S_yz", "S_zx", "S_xy")])))
-ok &= check("free stresses zero", free < 1e-9 * peak, f"max |S_free| = {free:.2e} (peak {peak:.3e})")
-E0 = np.concatenate([[0.0], E])
-S0 = np.concatenate([[0.0], S])
-W = float(np.sum(0.5 * (S0[1:] + S0[:-1]) * np.diff(E0)))
-stored, dis = s["w_stored"][-1], s["dissipated"][-1]
-rel = abs(dis + stored - W) / W
-ok &= check("dissipated + stored = area under the curve", rel < 1e-7,
-            f"dissipated = {dis:.9e}, stored = {stored:.3e}, W = {W:.9e}, rel. diff {rel:.1e}")
+ok &= check_free_stresses_zero(s, peak)
+ok &= check_energy_balance(s, area_under_curve(s))
+dis = s["dissipated"][-1]
 local = links_damage_dissipation(out, packing, KN, EPS0, EPSF)
 ok &= check("dissipated >= damage dissipation of the links", dis >= 0.98 * local,
             f"dissipated {dis:.6e}, sum A L D(kappa)/V = {local:.6e}")
