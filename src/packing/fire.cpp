@@ -15,23 +15,33 @@ FireResult fire_minimize(SoftSpheres& s, const FireOptions& opt) {
   int n_pos = 0;
   FireResult res;
   std::vector<double> block_max(nb);
+  double mean_force = 0;  // mean contact force at the last step with pair sums
   for (std::int64_t it = 0;; ++it) {
-    const ForceSums fs = compute_forces(s);
-    res.sums = fs;
+    // The pair sums cost a third of an evaluation and change slowly, so
+    // they are taken every check_every steps (and at the bound): the tests
+    // that need them (unjammed, too soft) are made then, and the force test
+    // uses the mean contact force of the last such step.
+    const bool check = it % opt.check_every == 0 || it >= opt.max_iterations;
+    const ForceSums fs = compute_forces(s, check);
     res.iterations = it + 1;
-    if (opt.on_report && it > 0 && it % opt.report_every == 0) opt.on_report(it, fs);
-    if (fs.energy < opt.unjammed_energy * static_cast<double>(n)) {
-      res.unjammed = true;
-      return res;
+    if (check) {
+      res.sums = fs;
+      mean_force = fs.contacts > 0 ? fs.overlap_sum / fs.contacts : 0.0;
+      if (opt.on_report && it > 0 && it % opt.report_every == 0) opt.on_report(it, fs);
+      if (fs.energy < opt.unjammed_energy * static_cast<double>(n)) {
+        res.unjammed = true;
+        return res;
+      }
+      if (it >= opt.max_iterations) return res;
+      if (fs.contacts > 0 && fs.overlap_sum < opt.min_mean_overlap * fs.contacts) {
+        res.too_soft = true;
+        return res;
+      }
+    } else {
+      res.sums.f2 = fs.f2, res.sums.fv = fs.fv, res.sums.v2 = fs.v2;
     }
-    const double mean_force = fs.contacts > 0 ? fs.overlap_sum / fs.contacts : 0.0;
     if (std::sqrt(fs.f2 / n) < opt.force_tol * mean_force) {
       res.converged = true;
-      return res;
-    }
-    if (it >= opt.max_iterations) return res;
-    if (fs.contacts > 0 && fs.overlap_sum < opt.min_mean_overlap * fs.contacts) {
-      res.too_soft = true;
       return res;
     }
     // FIRE: downhill → mix v towards f and speed up; uphill → step back half a

@@ -25,12 +25,18 @@ struct FireOptions {
   /// overlaps of order 1e-10 σ, far below any jammed state the protocol keeps.
   double unjammed_energy = 1e-20;
   std::int64_t max_iterations = 2'000'000;
+  /// The pair sums of the force loop (energy, overlaps, contacts: a third
+  /// of an evaluation) are taken every check_every steps; the unjammed and
+  /// too-soft tests are made on those steps, the force test on every step
+  /// with the mean contact force of the last of them.
+  std::int64_t check_every = 10;
   /// Stop early ("too soft") when the mean overlap of the contacts, in mean
   /// diameters, falls below this: the packing is then so close to unjamming
   /// that relaxing it further costs far more than compressing it a little.
   /// 0: never.
   double min_mean_overlap = 0;
-  /// Called every `report_every` iterations (progress), may be empty. The
+  /// Called every `report_every` iterations (progress; a multiple of
+  /// check_every, the steps that have the pair sums), may be empty. The
   /// generator's callback prints only every few seconds; asking often keeps
   /// that true at N = 1e6, where 500 steps take over a minute.
   std::function<void(std::int64_t, const ForceSums&)> on_report;
@@ -38,7 +44,7 @@ struct FireOptions {
 };
 
 struct FireResult {
-  ForceSums sums;               ///< at the last evaluation
+  ForceSums sums;               ///< f2, fv, v2 at the last evaluation; the pair sums at the last step that took them (at most check_every − 1 before)
   std::int64_t iterations = 0;  ///< force evaluations
   bool converged = false;       ///< jammed minimum reached within force_tol
   bool unjammed = false;        ///< energy vanished: no jammed state at this φ

@@ -76,21 +76,33 @@ void NeighborList::build(const std::vector<Eigen::Vector3d>& x, const Eigen::Vec
         digit = q < 0 ? 0 : q >= nq ? 2 : 1;
         return q < 0 ? q + nq : q >= nq ? q - nq : q;
       };
+      // The candidates of members[m0, m1), all seen through image `code`.
+      auto scan = [&](std::int64_t m0, std::int64_t m1, int code) {
+        const Eigen::Vector3d xi = x[i] - shifts[code];  // x_j + shift − x_i = x_j − xi
+        for (std::int64_t m = m0; m < m1; ++m) {
+          const double dx = cxs[m] - xi[0], dy = cys[m] - xi[1], dz = czs[m] - xi[2];
+          if (dx * dx + dy * dy + dz * dz < rc2 && static_cast<std::size_t>(members[m]) != i)
+            emit(members[m], static_cast<std::uint8_t>(code));
+        }
+      };
       for (int ox = -1; ox <= 1; ++ox)
-        for (int oy = -1; oy <= 1; ++oy)
-          for (int oz = -1; oz <= 1; ++oz) {
-            int sx, sy, sz;
-            const int qx = wrap(cx + ox, nc[0], sx), qy = wrap(cy + oy, nc[1], sy),
-                      qz = wrap(cz + oz, nc[2], sz);
-            const int code = 9 * sx + 3 * sy + sz;
-            const Eigen::Vector3d xi = x[i] - shifts[code];  // x_j + shift − x_i = x_j − xi
-            const std::int64_t q = (static_cast<std::int64_t>(qx) * nc[1] + qy) * nc[2] + qz;
-            for (std::int64_t m = cstart[q]; m < cstart[q + 1]; ++m) {
-              const double dx = cxs[m] - xi[0], dy = cys[m] - xi[1], dz = czs[m] - xi[2];
-              if (dx * dx + dy * dy + dz * dz < rc2 && static_cast<std::size_t>(members[m]) != i)
-                emit(members[m], static_cast<std::uint8_t>(code));
-            }
+        for (int oy = -1; oy <= 1; ++oy) {
+          int sx, sy, sz;
+          const int qx = wrap(cx + ox, nc[0], sx), qy = wrap(cy + oy, nc[1], sy);
+          const std::int64_t column = (static_cast<std::int64_t>(qx) * nc[1] + qy) * nc[2];
+          if (cz >= 1 && cz + 1 < nc[2]) {
+            // The three cells along z are consecutive in memory and seen
+            // through one image: one loop over them (the same order as three;
+            // a particle has about 2.4 candidates per cell, and each short
+            // loop costs a mispredicted exit).
+            scan(cstart[column + cz - 1], cstart[column + cz + 2], 9 * sx + 3 * sy + 1);
+            continue;
           }
+          for (int oz = -1; oz <= 1; ++oz) {
+            const std::int64_t q = column + wrap(cz + oz, nc[2], sz);
+            scan(cstart[q], cstart[q + 1], 9 * sx + 3 * sy + sz);
+          }
+        }
       return;
     }
     for (int ox : offs[0])

@@ -46,68 +46,83 @@ void SoftSpheres::scale(double s) {
 }
 
 namespace {
-/// List entries handled together by the force loop (a particle has about 11).
-constexpr int kChunk = 16;
+/// The loop over a block of particles; with kPairSums also the sums over
+/// pairs (energy, virial, overlaps, contacts), which cost about a third of
+/// the loop and are only needed when FIRE tests for convergence.
+///
+/// A plain loop over each particle's list, one entry at a time, is the
+/// fastest form measured here: the neighbours' positions are gathers, and
+/// chunked vector forms (entries copied to arrays, roots taken 8 at a time)
+/// or a half list with Newton's third law scattered to the neighbour were all
+/// slower per step (at N = 1e4, one core: 41 ns per particle for the forces
+/// alone, 58 with the pair sums, 65 for the former chunked loop, 83 for the
+/// half list).
+template <bool kPairSums>
+ForceSums block_forces(SoftSpheres& s, std::size_t lo, std::size_t hi) {
+  double sx[27], sy[27], sz[27];
+  {
+    const std::array<Eigen::Vector3d, 27> shift = image_shifts(s.box);
+    for (int k = 0; k < 27; ++k) sx[k] = shift[k][0], sy[k] = shift[k][1], sz[k] = shift[k][2];
+  }
+  const double* __restrict x = s.x[0].data();
+  const double* __restrict r = s.r.data();
+  const std::int64_t* __restrict start = s.list.start.data();
+  const std::int32_t* __restrict nbr = s.list.nbr.data();
+  const std::uint8_t* __restrict image = s.list.image.data();
+  ForceSums acc;
+  double energy = 0, virial = 0, overlap_sum = 0, overlap_max = 0;
+  std::int64_t contacts = 0;
+  for (std::size_t i = lo; i < hi; ++i) {
+    double fx = 0, fy = 0, fz = 0;
+    const double xi = x[3 * i], yi = x[3 * i + 1], zi = x[3 * i + 2], ri = r[i];
+    // Branch-free: about half of the entries overlap, in no predictable
+    // order, and pairs apart contribute exact zeros.
+    for (std::int64_t m = start[i]; m < start[i + 1]; ++m) {
+      const std::int32_t j = nbr[m];
+      const int code = image[m];
+      const double dx = x[3 * j] + sx[code] - xi, dy = x[3 * j + 1] + sy[code] - yi,
+                   dz = x[3 * j + 2] + sz[code] - zi;
+      const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
+      const double delta = std::max(ri + r[j] - dist, 0.0);
+      // Coincident centres (d = 0) have no direction: the floor keeps c
+      // finite, so c·d = 0 and their other neighbours push them apart
+      // (a random start makes this vanishingly rare).
+      const double c = delta / std::max(dist, 1e-300);
+      fx -= c * dx;
+      fy -= c * dy;
+      fz -= c * dz;
+      if constexpr (kPairSums) {
+        const double od = static_cast<std::size_t>(j) > i ? delta : 0.0;  // each pair once, from the lower index
+        energy += 0.5 * od * delta;
+        virial += od * dist;
+        overlap_sum += od;
+        overlap_max = std::max(overlap_max, od);
+        contacts += od > 0;
+      }
+    }
+    const Eigen::Vector3d fi(fx, fy, fz);
+    s.f[i] = fi;
+    acc.f2 += fi.squaredNorm();
+    acc.fv += fi.dot(s.v[i]);
+    acc.v2 += s.v[i].squaredNorm();
+  }
+  acc.energy = energy;
+  acc.virial = virial;
+  acc.overlap_sum = overlap_sum;
+  acc.overlap_max = overlap_max;
+  acc.contacts = contacts;
+  return acc;
+}
 }  // namespace
 
-ForceSums compute_forces(SoftSpheres& s) {
+ForceSums compute_forces(SoftSpheres& s, bool pair_sums) {
   const std::size_t n = s.size();
+  if (n == 0) return {};
   const std::size_t nb = block_count(n);
   std::vector<ForceSums> part(nb);
-  const std::array<Eigen::Vector3d, 27> shift = image_shifts(s.box);
   parallel_blocks(nb, s.threads, [&](std::size_t b) {
-    ForceSums acc;
     const std::size_t lo = b * kPackingBlock, hi = std::min(n, lo + kPackingBlock);
-    for (std::size_t i = lo; i < hi; ++i) {
-      Eigen::Vector3d fi = Eigen::Vector3d::Zero();
-      const Eigen::Vector3d xi = s.x[i];
-      const double ri = s.r[i];
-      // The list is taken in chunks: first the differences, roots and
-      // quotients of a whole chunk (loops without dependences between
-      // entries, so the compiler evaluates several square roots at once),
-      // then the sums in list order. It is branch-free: about half of the
-      // entries overlap, in no predictable order, and pairs apart contribute
-      // exact zeros, so the sums are those of the overlapping pairs alone.
-      for (std::int64_t m0 = s.list.start[i]; m0 < s.list.start[i + 1]; m0 += kChunk) {
-        const int len = static_cast<int>(std::min<std::int64_t>(kChunk, s.list.start[i + 1] - m0));
-        alignas(64) double dx[kChunk], dy[kChunk], dz[kChunk], sig[kChunk];
-        alignas(64) double dist[kChunk], delta[kChunk], c[kChunk];
-        for (int k = 0; k < len; ++k) {
-          const std::int32_t j = s.list.nbr[m0 + k];
-          const Eigen::Vector3d& sh = shift[s.list.image[m0 + k]];
-          dx[k] = s.x[j][0] + sh[0] - xi[0];
-          dy[k] = s.x[j][1] + sh[1] - xi[1];
-          dz[k] = s.x[j][2] + sh[2] - xi[2];
-          sig[k] = ri + s.r[j];
-        }
-        for (int k = 0; k < len; ++k) {
-          dist[k] = std::sqrt(dx[k] * dx[k] + dy[k] * dy[k] + dz[k] * dz[k]);
-          delta[k] = std::max(sig[k] - dist[k], 0.0);
-          // Coincident centres (d = 0) have no direction: the floor keeps c
-          // finite, so c·d = 0 and their other neighbours push them apart
-          // (a random start makes this vanishingly rare).
-          c[k] = delta[k] / std::max(dist[k], 1e-300);
-        }
-        for (int k = 0; k < len; ++k) {
-          fi[0] -= c[k] * dx[k];
-          fi[1] -= c[k] * dy[k];
-          fi[2] -= c[k] * dz[k];
-          // Pair sums once, from the lower index.
-          const double od = static_cast<std::size_t>(s.list.nbr[m0 + k]) > i ? delta[k] : 0.0;
-          acc.energy += 0.5 * od * delta[k];
-          acc.virial += od * dist[k];
-          acc.overlap_sum += od;
-          acc.overlap_max = std::max(acc.overlap_max, od);
-          acc.contacts += od > 0;
-        }
-      }
-      s.f[i] = fi;
-      const double f2 = fi.squaredNorm(), fv = fi.dot(s.v[i]), v2 = s.v[i].squaredNorm();
-      acc.f2 += f2;
-      acc.fv += fv;
-      acc.v2 += v2;
-    }
-    part[b] = acc;
+    part[b] = pair_sums ? block_forces<true>(s, lo, hi) : block_forces<false>(s, lo, hi);
   });
   ForceSums tot;
   for (const auto& p : part) {

@@ -55,6 +55,9 @@ struct ForceSums {
 
 /// Evaluate f = −∂U/∂x into s.f and return the sums. Deterministic: each
 /// particle sums its own neighbours in list order; sums are taken per block.
-ForceSums compute_forces(SoftSpheres& s);
+/// With pair_sums false the pair sums (energy, virial, overlaps, contacts)
+/// are left zero and the evaluation is about a third cheaper; f2, fv and v2
+/// are always computed.
+ForceSums compute_forces(SoftSpheres& s, bool pair_sums = true);
 
 }  // namespace linkfem
