@@ -82,7 +82,14 @@ QuasiStaticSolver::QuasiStaticSolver(const Model& model, QuasiStaticSettings set
     PetscInt lo, hi, N;
     LF_PETSC(MatGetOwnershipRange(Kg_, &lo, &hi));
     LF_PETSC(MatGetSize(Kg_, &N, nullptr));
-    LF_PETSC(MatCreateAIJ(model_.comm, hi - lo, hi - lo, N, N, 6, nullptr, 6, nullptr, M_.out()));
+    // Block size 6 (one node): the products below inherit it, and GAMG, when
+    // chosen with -pc_type gamg, aggregates nodes instead of single DOFs.
+    LF_PETSC(MatCreate(model_.comm, M_.out()));
+    LF_PETSC(MatSetSizes(M_, hi - lo, hi - lo, N, N));
+    LF_PETSC(MatSetBlockSize(M_, kDofsPerNode));
+    LF_PETSC(MatSetType(M_, MATAIJ));
+    LF_PETSC(MatSeqAIJSetPreallocation(M_, 6, nullptr));
+    LF_PETSC(MatMPIAIJSetPreallocation(M_, 6, nullptr, 6, nullptr));
     LF_PETSC(MatSetOption(M_, MAT_IGNORE_ZERO_ENTRIES, PETSC_FALSE));
     for (PetscInt r = lo; r < hi; ++r)
       if (r < e0_) LF_PETSC(MatSetValue(M_, r, r, 1.0, INSERT_VALUES));
@@ -102,6 +109,12 @@ QuasiStaticSolver::QuasiStaticSolver(const Model& model, QuasiStaticSettings set
   for (Mat A : {J_.get(), P_.get()}) {
     LF_PETSC(MatSetOption(A, MAT_KEEP_NONZERO_PATTERN, PETSC_TRUE));
     LF_PETSC(MatSetOption(A, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE));
+  }
+  {
+    // For AMG (-pc_type gamg): the rigid-body motions of the particles. The
+    // rotated frame M changes only the control node, where the modes are zero.
+    PetscNullSpace nsp = rigid_body_modes(model_, P_);
+    LF_PETSC(MatSetNearNullSpace(P_, nsp));
   }
 
   // SNES: Newton with line search; GMRES preconditioned by a direct factorisation

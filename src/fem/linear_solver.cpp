@@ -166,9 +166,7 @@ PetscMat unshifted_operator(Mat P, Vec shift) {
   return A;
 }
 
-/// Near null space for AMG: per particle, the 6 rigid-body motions of the whole
-/// assembly (translations; rotations u = ω × x with φ = ω).
-static PetscNullSpace rigid_body_modes(const Model& m, Mat P) {
+PetscNullSpace rigid_body_modes(const Model& m, Mat P) {
   std::array<PetscVec, 6> v;
   PetscInt lo = 0, hi = 0;
   LF_PETSC(MatGetOwnershipRange(P, &lo, &hi));

@@ -53,6 +53,11 @@ PetscVec stabilisation_shift(const Model& m, Mat K, const Constraints& c, double
 /// to P and shift.
 PetscMat unshifted_operator(Mat P, Vec shift);
 
+/// Near null space for AMG on a matrix laid out like P (6 DOFs per node, the
+/// control node last): the 6 rigid-body motions of the whole assembly
+/// (translations; rotations u = ω × x with φ = ω), zero on the control node.
+PetscNullSpace rigid_body_modes(const Model& m, Mat P);
+
 /// The linear solver for operator A with preconditioning matrix P. Defaults:
 /// CG; sparse Cholesky (MUMPS) for small systems, GAMG with the rigid-body near
 /// null space beyond; every -ksp_/-pc_ option overrides. Returns its description.
