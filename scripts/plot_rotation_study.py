@@ -4,7 +4,7 @@ inputs/rotation_study.in for a set of load orientations (rotation about z of
 the load against the cell) in uniaxial tension and in pure shear, and writes
   OUT/<mode>_<angle>/steps.csv (one stress-strain curve per orientation),
   OUT/summary.json (elastic slope, peak, strain at peak, post-peak energy, links
-    broken per case), and the PNGs
+    broken, crack planes at the end (scripts/crack_planes.py) per case), and the PNGs
   FIGS/rotation_tension.png, FIGS/rotation_shear.png (curves, like figs. 18, 20),
   FIGS/rotation_damage_<mode>_<angle>.png (links with omega > 0.9 at the end of the
     run, 3-D, like figs. 19, 21) for the first and last angle;
@@ -29,6 +29,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+
+import crack_planes  # noqa: E402  (scripts/crack_planes.py)
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
@@ -105,6 +107,7 @@ def main():
             results = list(ex.map(lambda c: run_case(a.linkfem, c[0], c[1], a.out, a.packing, a.steps, strain,
                                                      a.stop_ratio), cases))
     summary = {}
+    cell = crack_planes.cell_of_packing(a.packing)
     for mode in a.modes:
         fig, ax = plt.subplots(figsize=(6, 4.2))
         for m, ang, d, rc in results:
@@ -121,6 +124,14 @@ def main():
                 "end_stress_ratio": float(s["S_load"][-1] / s["S_load"][i]),
                 "n_broken_end": int(s["n_broken"][-1]), "n_damaged_end": int(s["n_damaged"][-1]),
             }
+            try:
+                planes = crack_planes.find_crack_planes(*crack_planes.read_links_vtu(crack_planes.last_links_file(d)),
+                                                        cell)
+                summary[f"{mode}_{ang:g}"]["crack_planes"] = len(planes)
+                summary[f"{mode}_{ang:g}"]["crack_plane_families"] = [
+                    "({} {} {})".format(*p["family"]) for p in planes]
+            except (OSError, ET.ParseError):
+                pass
             ax.plot(s["E_load"] * 1e3, s["S_load"] * 1e5, label=f"{ang:g}°")
         ax.set_xlabel("driven strain ε'  [1e-3]" if mode == "tension" else "driven shear γ'  [1e-3]")
         ax.set_ylabel("stress S'  [1e-5 k_N]")
@@ -144,7 +155,9 @@ def main():
             for p, w in zip(pts, om):
                 if w > 0.9:
                     ax3.plot(p[:, 0], p[:, 1], p[:, 2], color=plt.cm.inferno_r(min(1.0, (w - 0.9) / 0.1)), lw=1.5)
-            ax3.set_title(f"{mode} {ang:g}°: links with ω > 0.9 at the end")
+            n_planes = summary.get(f"{mode}_{ang:g}", {}).get("crack_planes")
+            ax3.set_title(f"{mode} {ang:g}°: links with ω > 0.9 at the end" +
+                          ("" if n_planes is None else f"\n{n_planes} crack plane(s) counted"))
             ax3.set_xlabel("x"); ax3.set_ylabel("y"); ax3.set_zlabel("z")
             fig.tight_layout()
             fig.savefig(os.path.join(a.figures, f"rotation_damage_{mode}_{ang:g}{a.suffix}.png"), dpi=110)
@@ -152,6 +165,11 @@ def main():
     with open(os.path.join(a.out, "summary.json"), "w") as f:
         json.dump(summary, f, indent=1)
     print(json.dumps(summary, indent=1))
+    print("case          peak S'[1e-5]  post-peak w [1e-8]  end S'/peak  omega>0.99  crack planes  exit")
+    for k, v in summary.items():
+        print(f"{k:12s}  {v['peak_stress'] * 1e5:13.3f}  {v['post_peak_energy'] * 1e8:18.2f}  "
+              f"{v['end_stress_ratio']:11.4f}  {v['n_broken_end']:10d}  "
+              f"{v.get('crack_planes', '-')!s:>3} {' '.join(v.get('crack_plane_families', [])):9s}  {v['exit_code']}")
     return 0 if all(r[3] in (0, 4) for r in results) else 1
 
 

@@ -117,9 +117,15 @@ QuasiStaticSolver::QuasiStaticSolver(const Model& model, QuasiStaticSettings set
     LF_PETSC(MatSetNearNullSpace(P_, nsp));
   }
 
-  // SNES: Newton with line search; GMRES preconditioned by a direct factorisation
-  // of the stabilised Jacobian (nonsymmetric consistent tangent, indefinite
-  // after the peak). Command-line options override all of it.
+  // SNES: Newton with line search; GMRES (the consistent tangent is
+  // nonsymmetric, indefinite after the peak) preconditioned by the stabilised
+  // Jacobian: factorised directly for the smallest cells, by GAMG beyond. A
+  // periodic 3D cell fills its factor almost densely (N = 400, 2 406 DOFs: 1.6e6
+  // entries, 11x the matrix; 0.3 s per factorisation, one per Newton
+  // iteration), while GAMG's set-up costs milliseconds there: 20 steps through
+  // the peak took 14 s with GAMG against 218 s with MUMPS LU (bench/RESULTS.md,
+  // "Quasi-static"). A linear solve GAMG cannot finish is retried with the
+  // factorisation (fallback_direct()). Command-line options override all of it.
   LF_PETSC(SNESCreate(model_.comm, snes_.out()));
   LF_PETSC(SNESSetType(snes_, SNESNEWTONLS));
   LF_PETSC(SNESSetFunction(snes_, nullptr, &QuasiStaticSolver::form_function, this));
@@ -130,6 +136,16 @@ QuasiStaticSolver::QuasiStaticSolver(const Model& model, QuasiStaticSettings set
   LF_PETSC(KSPSetTolerances(ksp, 1e-10, 1e-300, PETSC_DEFAULT, 500));
   PC pc;
   LF_PETSC(KSPGetPC(ksp, &pc));
+  if (model_.n_nodes() * kDofsPerNode <= kDirectDofs)
+    use_direct_factorisation(pc);
+  else
+    LF_PETSC(PCSetType(pc, PCGAMG));
+  // Read now so that solver_description() names what the options chose; run()
+  // reads them again after setting its tolerances.
+  LF_PETSC(SNESSetFromOptions(snes_));
+}
+
+void QuasiStaticSolver::use_direct_factorisation(PC pc) {
   LF_PETSC(PCSetType(pc, PCLU));
 #if defined(PETSC_HAVE_MUMPS)
   LF_PETSC(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
@@ -391,6 +407,13 @@ QuasiStaticOutcome QuasiStaticSolver::run(const std::vector<LoadSegment>& segmen
     LF_PETSC(SNESLineSearchGetType(ls, &t));
     line_search_ = t;
     LF_PETSC(SNESGetTolerances(snes_, nullptr, nullptr, nullptr, &max_it_, nullptr));
+    KSP ksp;
+    PC pc;
+    PCType pt;
+    LF_PETSC(SNESGetKSP(snes_, &ksp));
+    LF_PETSC(KSPGetPC(ksp, &pc));
+    LF_PETSC(PCGetType(pc, &pt));
+    preconditioner_ = pt;
   }
 
   // A restart (restore()) goes on inside the segment it stopped in, from the
@@ -506,12 +529,25 @@ QuasiStaticOutcome QuasiStaticSolver::run(const std::vector<LoadSegment>& segmen
                                 : forced    ? std::string("forced by force_cut_step")
                                             : std::string("spurious solution of the dissipation constraint");
         f *= 0.5;
-        const bool too_small = f < settings_.control.min_factor * (1 - 1e-12);
+        // Under dissipation control a stall of Newton (a fixed |F| or a cycle:
+        // links whose solution lies on the kink of (34), see "Following the
+        // softening" in docs/validation.md) is halved only a few times: below
+        // that the energy increments it passes advance the path by almost
+        // nothing (N = 400: stress changes of 1e-3 per step) and the step
+        // fails at the minimum anyway, each attempt costing 25 + 50 Newton
+        // iterations, while strain control's secant retry passes it.
+        const bool stall = dissipation_ && reason <= 0 && fault_.empty() && stalled_newton(reason);
+        const double floor =
+            stall ? std::max(settings_.control.min_factor, settings_.control.dissipation_stall_factor)
+                  : settings_.control.min_factor;
+        const bool too_small = f < floor * (1 - 1e-12);
         if (notice_ && (!too_small || dissipation_)) {
           char size[64];
           std::snprintf(size, sizeof size, "%.6g", f);
           notice_("cut: step " + std::to_string(step + 1) + " rejected (" + why + "); " +
-                  (too_small ? std::string("dissipation control ends, back to the driven strain")
+                  (too_small ? std::string("dissipation control ends") +
+                                   (stall && floor > settings_.control.min_factor ? " (Newton stalls)" : "") +
+                                   ", back to the driven strain"
                              : "retrying with " + std::string(size) +
                                    (dissipation_ ? " x the energy increment" : " x the nominal increment")));
         }

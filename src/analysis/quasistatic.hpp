@@ -45,6 +45,16 @@ struct StepControl {
   /// Iteration limit of the last retry of a strain-controlled step, Newton
   /// with the secant Jacobian (quasistatic_retry.cpp); 0: no such retry.
   int secant_max_it = 400;
+  /// Under dissipation control, a step on which Newton stalls (stalled_newton(),
+  /// no domain error) is halved only down to this fraction of the first
+  /// post-peak energy increment; the next such failure hands the step back to
+  /// the driven strain (and its secant retry). Failures of other kinds are
+  /// halved down to min_factor. min_factor or less: the same floor for all.
+  double dissipation_stall_factor = 1.0 / 16;
+  /// A step whose linear solve fails with an iterative preconditioner (GAMG,
+  /// the default beyond N = 200) is retried with a direct factorisation, kept
+  /// for the rest of that step (quasistatic_retry.cpp). Off: such a step is cut.
+  bool direct_retry = true;
 };
 
 struct QuasiStaticSettings {
@@ -100,6 +110,12 @@ struct QuasiStaticProgress {
   double tau0 = 0, tau_factor = 1, dis_tau_prev = 0;  ///< dissipation control (per volume)
   StepResult last, before_last;   ///< the last two committed steps
 };
+
+/// Newton ran but did not get there (no domain error, no NaN): a fixed stall
+/// of |F| or a cycle (line search exhausted, iteration limit, divergence), the
+/// failures another way of iterating from the same predictor may mend and a
+/// smaller step often does not (quasistatic_retry.cpp).
+bool stalled_newton(SNESConvergedReason reason);
 
 class QuasiStaticSolver {
  public:
@@ -158,6 +174,16 @@ class QuasiStaticSolver {
   /// After full steps failed too: switch to the secant Jacobian (true), or not.
   bool fallback_secant(SNESConvergedReason reason, PetscInt its, long step);
   void restore_line_search();
+  /// After an attempt whose linear solve failed with an iterative
+  /// preconditioner: factorise directly for the rest of this step (true), or
+  /// not (false: it was a factorisation already, or the retry is off).
+  bool fallback_direct(SNESConvergedReason reason, PetscInt its, long step);
+  /// The preconditioner chosen (in code or by options), back after a step that
+  /// fell back to the factorisation.
+  void restore_preconditioner();
+  static void use_direct_factorisation(PC pc);
+  /// Cells up to this many DOFs are factorised directly by default (N = 200).
+  static constexpr PetscInt kDirectDofs = 1206;
 
   const Model& model_;
   QuasiStaticSettings settings_;
@@ -184,6 +210,8 @@ class QuasiStaticSolver {
   std::string line_search_;  // the SNES line search type in use (after options)
   PetscInt max_it_ = 25;     // the SNES iteration limit in use (after options)
   TangentKind jacobian_kind_ = TangentKind::Consistent;  // settings_.tangent, but Secant in that retry
+  std::string preconditioner_;  // the PC type in use (after options)
+  bool direct_retry_ = false;   // this step fell back to the factorisation
   std::function<void(const std::string&)> notice_;
 };
 

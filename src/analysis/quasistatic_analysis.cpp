@@ -39,6 +39,18 @@ ParamSpec params() {
             "secant Jacobian (0: no such retry)")
       .min(0)
       .value(400);
+  s.integer("direct_retry",
+            "1: a step whose linear solve fails with an iterative preconditioner (the default beyond 200 particles) "
+            "is retried with a direct factorisation; 0: such a step is cut (memory-bound cells)")
+      .min(0)
+      .max(1)
+      .value(1);
+  s.real("dissipation_stall_step",
+         "under dissipation control, a step on which Newton stalls is halved down to this fraction of the first "
+         "post-peak energy increment, then handed back to the driven strain (min_step or less: as other failures)")
+      .positive()
+      .max(1.0)
+      .value(1.0 / 16);
   s.real("stop_ratio", "stop a loading segment once |S_load| < stop_ratio x its peak (0: run to the target)")
       .min(0.0)
       .max(1.0)
@@ -256,6 +268,8 @@ std::unique_ptr<AnalysisRunner> prepare(const ModelInput& in) {
   s.control.easy_iterations = int(p.integer("easy_its"));
   s.control.grow_after = int(p.integer("grow_after"));
   s.control.secant_max_it = int(p.integer("secant_its"));
+  s.control.dissipation_stall_factor = p.real("dissipation_stall_step");
+  s.control.direct_retry = p.integer("direct_retry") == 1;
   s.control.force_cut_step = p.integer("force_cut_step");
   s.stop_ratio = p.real("stop_ratio");
   s.separated_ratio = p.real("separated_ratio");

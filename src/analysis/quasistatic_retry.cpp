@@ -5,6 +5,9 @@
 //  2. the same with full Newton steps (kinks of the damage law, see
 //     fallback_line_search());
 //  3. under strain control, Newton with the secant Jacobian (fallback_secant()).
+// Any of them whose linear solve fails with an iterative preconditioner is
+// repeated with a direct factorisation, which then serves the rest of the step
+// (fallback_direct()).
 // Every attempt starts from the same predictor (xbar_) and is judged by the
 // same residual test, so whichever converges has found an equilibrium of the
 // same step; only the way there differs.
@@ -12,14 +15,10 @@
 
 namespace linkfem {
 
-namespace {
-/// Newton ran but did not get there (no domain error, no NaN): the failures
-/// another way of iterating from the same predictor may mend.
 bool stalled_newton(SNESConvergedReason reason) {
   return reason == SNES_DIVERGED_LINE_SEARCH || reason == SNES_DIVERGED_MAX_IT || reason == SNES_DIVERGED_DTOL ||
          reason == SNES_DIVERGED_LOCAL_MIN;
 }
-}  // namespace
 
 SNESConvergedReason QuasiStaticSolver::attempt(PetscInt* its, PetscInt* lits) {
   LF_PETSC(VecCopy(xbar_, x_));
@@ -38,18 +37,64 @@ SNESConvergedReason QuasiStaticSolver::attempt(PetscInt* its, PetscInt* lits) {
 SNESConvergedReason QuasiStaticSolver::solve_step(long step, PetscInt* its, PetscInt* lits) {
   *its = 0, *lits = 0;
   PetscInt n0 = 0;
-  SNESConvergedReason reason = attempt(its, lits);
+  auto attempt_or_direct = [&] {
+    const PetscInt before = *its;
+    SNESConvergedReason r = attempt(its, lits);
+    if (r <= 0 && fallback_direct(r, *its - before, step)) r = attempt(its, lits);
+    return r;
+  };
+  SNESConvergedReason reason = attempt_or_direct();
   if (reason <= 0 && fallback_line_search(reason, *its, step)) {
     n0 = *its;
-    reason = attempt(its, lits);
+    reason = attempt_or_direct();
     restore_line_search();
   }
   if (reason <= 0 && fallback_secant(reason, *its - n0, step)) {
-    reason = attempt(its, lits);
+    // The secant Jacobian is positive, as the elastic one GAMG is made for:
+    // back to the preconditioner chosen, the factorisation only if it fails.
+    restore_preconditioner();
+    reason = attempt_or_direct();
     jacobian_kind_ = settings_.tangent;
     restore_line_search();
   }
+  restore_preconditioner();
   return reason;
+}
+
+bool QuasiStaticSolver::fallback_direct(SNESConvergedReason reason, PetscInt its, long step) {
+  // Past the peak the consistent tangent is indefinite and, near separation,
+  // nearly singular; an AMG preconditioner built for the elastic operator may
+  // then leave GMRES short of its tolerance (measured at N = 400: DIVERGED_ITS
+  // on the first softening steps). A factorisation is exact for the stabilised
+  // Jacobian, so GMRES converges again; it is dear (O(N^2) for a 3D periodic
+  // cell), hence only for the step that needs it.
+  if (reason != SNES_DIVERGED_LINEAR_SOLVE || !settings_.control.direct_retry || direct_retry_ || !fault_.empty())
+    return false;
+  KSP ksp;
+  PC pc;
+  LF_PETSC(SNESGetKSP(snes_, &ksp));
+  LF_PETSC(KSPGetPC(ksp, &pc));
+  PetscBool factor = PETSC_FALSE;
+  LF_PETSC(PetscObjectTypeCompareAny((PetscObject)pc, &factor, PCLU, PCCHOLESKY, ""));
+  if (factor) return false;
+  use_direct_factorisation(pc);
+  direct_retry_ = true;
+  if (notice_)
+    notice_("retry: step " + std::to_string(step) + " (" + rejection_reason(reason, its) +
+            ") with a direct factorisation of the Jacobian");
+  return true;
+}
+
+void QuasiStaticSolver::restore_preconditioner() {
+  if (!direct_retry_) return;
+  direct_retry_ = false;
+  KSP ksp;
+  PC pc;
+  LF_PETSC(SNESGetKSP(snes_, &ksp));
+  LF_PETSC(KSPGetPC(ksp, &pc));
+  LF_PETSC(PCSetType(pc, preconditioner_.c_str()));
+  // Its options (-pc_gamg_*, given or the defaults) are read again.
+  LF_PETSC(PCSetFromOptions(pc));
 }
 
 bool QuasiStaticSolver::fallback_line_search(SNESConvergedReason reason, PetscInt its, long step) {
@@ -100,7 +145,10 @@ bool QuasiStaticSolver::fallback_secant(SNESConvergedReason reason, PetscInt its
   if (settings_.control.secant_max_it <= 0 || dissipation_ || !fault_.empty() ||
       settings_.tangent != TangentKind::Consistent)
     return false;
-  if (!stalled_newton(reason)) return false;
+  // GMRES failing even with the factorisation: the tangent is that nearly
+  // singular; the secant Jacobian is not.
+  const bool singular = reason == SNES_DIVERGED_LINEAR_SOLVE && direct_retry_;
+  if (!stalled_newton(reason) && !singular) return false;
   // Full steps: the secant iteration (x ← x − K_s⁻¹ F) is a fixed-point
   // iteration; a backtracking search on |F| stalls at the kinks as Newton's did.
   jacobian_kind_ = TangentKind::Secant;
