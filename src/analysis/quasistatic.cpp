@@ -125,7 +125,11 @@ QuasiStaticSolver::QuasiStaticSolver(const Model& model, QuasiStaticSettings set
   // iteration), while GAMG's set-up costs milliseconds there: 20 steps through
   // the peak took 14 s with GAMG against 218 s with MUMPS LU (bench/RESULTS.md,
   // "Quasi-static"). A linear solve GAMG cannot finish is retried with the
-  // factorisation (fallback_direct()). Command-line options override all of it.
+  // factorisation (fallback_direct()). Not yet good enough at N = 1e4: there
+  // GMRES with GAMG stalls at ~2e-3 of the first residual (CG, right
+  // preconditioning, a field split of the control rows and the homogenization's
+  // GAMG settings likewise; measured), so every step falls back to LU.
+  // Command-line options override all of it.
   LF_PETSC(SNESCreate(model_.comm, snes_.out()));
   LF_PETSC(SNESSetType(snes_, SNESNEWTONLS));
   LF_PETSC(SNESSetFunction(snes_, nullptr, &QuasiStaticSolver::form_function, this));
@@ -143,13 +147,6 @@ QuasiStaticSolver::QuasiStaticSolver(const Model& model, QuasiStaticSettings set
   // Read now so that solver_description() names what the options chose; run()
   // reads them again after setting its tolerances.
   LF_PETSC(SNESSetFromOptions(snes_));
-}
-
-void QuasiStaticSolver::use_direct_factorisation(PC pc) {
-  LF_PETSC(PCSetType(pc, PCLU));
-#if defined(PETSC_HAVE_MUMPS)
-  LF_PETSC(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
-#endif
 }
 
 QuasiStaticSolver::~QuasiStaticSolver() = default;
@@ -407,13 +404,6 @@ QuasiStaticOutcome QuasiStaticSolver::run(const std::vector<LoadSegment>& segmen
     LF_PETSC(SNESLineSearchGetType(ls, &t));
     line_search_ = t;
     LF_PETSC(SNESGetTolerances(snes_, nullptr, nullptr, nullptr, &max_it_, nullptr));
-    KSP ksp;
-    PC pc;
-    PCType pt;
-    LF_PETSC(SNESGetKSP(snes_, &ksp));
-    LF_PETSC(KSPGetPC(ksp, &pc));
-    LF_PETSC(PCGetType(pc, &pt));
-    preconditioner_ = pt;
   }
 
   // A restart (restore()) goes on inside the segment it stopped in, from the

@@ -210,7 +210,8 @@ class QuasiStaticSolver {
   std::string line_search_;  // the SNES line search type in use (after options)
   PetscInt max_it_ = 25;     // the SNES iteration limit in use (after options)
   TangentKind jacobian_kind_ = TangentKind::Consistent;  // settings_.tangent, but Secant in that retry
-  std::string preconditioner_;  // the PC type in use (after options)
+  PetscKSP direct_ksp_;     // the factorisation of fallback_direct(), made when first needed
+  PetscKSP iterative_ksp_;  // the SNES's own KSP while direct_ksp_ stands in for it
   bool direct_retry_ = false;   // this step fell back to the factorisation
   std::function<void(const std::string&)> notice_;
 };

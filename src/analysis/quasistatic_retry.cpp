@@ -61,42 +61,6 @@ SNESConvergedReason QuasiStaticSolver::solve_step(long step, PetscInt* its, Pets
   return reason;
 }
 
-bool QuasiStaticSolver::fallback_direct(SNESConvergedReason reason, PetscInt its, long step) {
-  // Past the peak the consistent tangent is indefinite and, near separation,
-  // nearly singular; an AMG preconditioner built for the elastic operator may
-  // then leave GMRES short of its tolerance (measured at N = 400: DIVERGED_ITS
-  // on the first softening steps). A factorisation is exact for the stabilised
-  // Jacobian, so GMRES converges again; it is dear (O(N^2) for a 3D periodic
-  // cell), hence only for the step that needs it.
-  if (reason != SNES_DIVERGED_LINEAR_SOLVE || !settings_.control.direct_retry || direct_retry_ || !fault_.empty())
-    return false;
-  KSP ksp;
-  PC pc;
-  LF_PETSC(SNESGetKSP(snes_, &ksp));
-  LF_PETSC(KSPGetPC(ksp, &pc));
-  PetscBool factor = PETSC_FALSE;
-  LF_PETSC(PetscObjectTypeCompareAny((PetscObject)pc, &factor, PCLU, PCCHOLESKY, ""));
-  if (factor) return false;
-  use_direct_factorisation(pc);
-  direct_retry_ = true;
-  if (notice_)
-    notice_("retry: step " + std::to_string(step) + " (" + rejection_reason(reason, its) +
-            ") with a direct factorisation of the Jacobian");
-  return true;
-}
-
-void QuasiStaticSolver::restore_preconditioner() {
-  if (!direct_retry_) return;
-  direct_retry_ = false;
-  KSP ksp;
-  PC pc;
-  LF_PETSC(SNESGetKSP(snes_, &ksp));
-  LF_PETSC(KSPGetPC(ksp, &pc));
-  LF_PETSC(PCSetType(pc, preconditioner_.c_str()));
-  // Its options (-pc_gamg_*, given or the defaults) are read again.
-  LF_PETSC(PCSetFromOptions(pc));
-}
-
 bool QuasiStaticSolver::fallback_line_search(SNESConvergedReason reason, PetscInt its, long step) {
   // Past the peak the residual is only piecewise smooth: a link switching
   // between softening (negative tangent, (34)) and unloading along its secant
