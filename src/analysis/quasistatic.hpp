@@ -53,7 +53,8 @@ struct StepControl {
   double dissipation_stall_factor = 1.0 / 16;
   /// A step whose linear solve fails with an iterative preconditioner (GAMG,
   /// the default beyond N = 200) is retried with a direct factorisation, kept
-  /// for the rest of that step (quasistatic_retry.cpp). Off: such a step is cut.
+  /// for the rest of that step's attempts but the secant one
+  /// (quasistatic_preconditioner.cpp). Off: such a step is cut.
   bool direct_retry = true;
 };
 
@@ -175,11 +176,10 @@ class QuasiStaticSolver {
   bool fallback_secant(SNESConvergedReason reason, PetscInt its, long step);
   void restore_line_search();
   /// After an attempt whose linear solve failed with an iterative
-  /// preconditioner: factorise directly for the rest of this step (true), or
-  /// not (false: it was a factorisation already, or the retry is off).
+  /// preconditioner: swap in the factorising KSP (direct_ksp_) for this step
+  /// (true), or not (false: it was a factorisation already, or the retry is off).
   bool fallback_direct(SNESConvergedReason reason, PetscInt its, long step);
-  /// The preconditioner chosen (in code or by options), back after a step that
-  /// fell back to the factorisation.
+  /// The SNES's own KSP back after fallback_direct() (nothing otherwise).
   void restore_preconditioner();
   static void use_direct_factorisation(PC pc);
   /// Cells up to this many DOFs are factorised directly by default (N = 200).
