@@ -3,17 +3,7 @@
 namespace linkfem {
 
 Mat3x6 PeriodicLink::image_block(const Eigen::Vector3i& shift, const Vec3& cell) {
-  // (7)/(10): with s = k∘C, u' = u + Ex sx + Exy sy, v' = v + Ey sy + Eyz sz,
-  // w' = w + Ez sz + Ezx sx. Columns: Ex Ey Ez Eyz Ezx Exy.
-  const Vec3 s = shift.cast<double>().cwiseProduct(cell);
-  Mat3x6 te = Mat3x6::Zero();
-  te(0, 0) = s.x();
-  te(0, 5) = s.y();
-  te(1, 1) = s.y();
-  te(1, 3) = s.z();
-  te(2, 2) = s.z();
-  te(2, 4) = s.x();
-  return te;
+  return macro_displacement_block(shift.cast<double>().cwiseProduct(cell));  // s = k∘C (7)
 }
 
 PeriodicLink::PeriodicLink(ParticleLink link, const Eigen::Vector3i& shift, const Vec3& cell,

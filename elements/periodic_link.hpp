@@ -5,11 +5,11 @@
 /// DOFs: 6 of i, 6 of j, 6 macroscopic strains {Ex, Ey, Ez, Eyz, Ezx, Exy}.
 #include <Eigen/Core>
 
+#include "elements/macro_strain.hpp"
 #include "elements/particle_link.hpp"
 
 namespace linkfem {
 
-using Mat3x6 = Eigen::Matrix<double, 3, 6>;
 using Mat12x18 = Eigen::Matrix<double, 12, 18>;
 
 class PeriodicLink : public LinkElement {

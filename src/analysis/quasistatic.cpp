@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "elements/particle_link.hpp"
+#include "fem/affine_field.hpp"
 #include "fem/linear_solver.hpp"
 #include "fem/nonfinite.hpp"
 
@@ -465,7 +466,10 @@ QuasiStaticOutcome QuasiStaticSolver::run(const std::vector<LoadSegment>& segmen
       } else {
         if (lambda >= 1.0 - 1e-12) break;
         lam_next = std::min(1.0, lambda + factor * dl);
-        // Predictor: the committed state with the new prescribed values.
+        // Predictor: the committed state with the new prescribed values, the
+        // particles carried along by the affine field of the frame-strain
+        // increment (see affine_field.hpp: without it the links across the
+        // boundary take the whole increment and start Newton past their peak).
         Vec6 target = Vec6::Zero();
         std::vector<int> which;
         if (kd >= 0) {
@@ -477,6 +481,7 @@ QuasiStaticOutcome QuasiStaticSolver::run(const std::vector<LoadSegment>& segmen
         }
         LF_PETSC(VecCopy(xc_, x_));
         set_control_values(x_, target, which);
+        add_affine_field(model_, x_, frame_.R * (control_values(x_) - control_values(xc_)));
         LF_PETSC(VecCopy(x_, xbar_));
       }
       PetscInt its = 0, lits = 0;

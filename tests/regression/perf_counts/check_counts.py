@@ -7,9 +7,14 @@ the AMG solver and checks
   - that assembly needed no malloc (exact preallocation),
   - that the number of stored matrix entries equals 36 x the number of node
     pairs that share a link, counted here independently from the packing by a
-    brute-force periodic pair search (plus diagonal and macro-strain blocks).
+    brute-force periodic pair search (plus diagonal and macro-strain blocks),
+  - that the quasi-static tension of the same cell takes one Newton iteration per
+    step while every link is elastic (the problem is linear there, so an exact
+    Newton step solves it: more means a predictor or Jacobian fault), with the
+    GMRES + GAMG iterations per step against a recorded baseline (+20 %).
 usage: check_counts.py LINKFEM PACKING OUTDIR
 """
+import csv
 import itertools
 import json
 import os
@@ -24,6 +29,10 @@ RATIO = 1.05
 # Iterations per load case, measured: GAMG took 25 with PETSc's default graph
 # threshold and 17 with LinkFEM's default 0.01 (src/fem/linear_solver.cpp).
 BASELINE = {"direct": 2, "gamg": 17}
+# GMRES + GAMG iterations per elastic quasi-static step, measured (42 with the
+# affine predictor; before it, 2-3 Newton iterations and ~90 GMRES its per step).
+QS_BASELINE = 42
+QS_ELASTIC_STEPS = 4  # the first link reaches eps0 = 1e-4 after step 5 at 2e-5 per step
 
 os.makedirs(out, exist_ok=True)
 deck = os.path.join(out, "counts.in")
@@ -74,6 +83,31 @@ for name, opts in (("direct", ()), ("gamg", ("-pc_type", "gamg"))):
         failures.append(f"{name}: {j['matrix_mallocs']} mallocs during assembly (preallocation not exact)")
     if j["matrix_nonzeros"] != expected_nnz:
         failures.append(f"{name}: {j['matrix_nonzeros']} stored entries, the link pattern needs {expected_nnz}")
+
+# Quasi-static: the first steps are elastic (no link damaged, checked below).
+qdeck = os.path.join(out, "qs.in")
+with open(qdeck, "w") as f:
+    f.write(f'Analysis quasistatic vtk_every 0 checkpoint_every 0\nPacking file "{packing}"\n'
+            f'Links ratio {RATIO} material 1\n'
+            'Material 1 LinkDamagePlastic kn 1.0 ks 0.25 eps0 1e-4 epsf 5e-4 c0 2e-4\n'
+            'Load uniaxial angles 0 0 strain 3e-3 steps 150\n'
+            f'Output dir "{os.path.join(out, "qs")}"\n')
+subprocess.run([exe, qdeck, "-linkfem_stop_after_step", str(QS_ELASTIC_STEPS), "-pc_type", "gamg"], check=True,
+               stdout=subprocess.DEVNULL)
+with open(os.path.join(out, "qs", "steps.csv")) as f:
+    steps = list(csv.DictReader(f))
+limit = int(QS_BASELINE * 1.2 + 0.999)
+print("quasistatic: Newton its " + str([int(r["snes_its"]) for r in steps]) +
+      ", GMRES its " + str([int(r["ksp_its"]) for r in steps]) + f" (limit {limit})")
+if len(steps) != QS_ELASTIC_STEPS:
+    failures.append(f"quasistatic: {len(steps)} steps, asked for {QS_ELASTIC_STEPS}")
+for r in steps:
+    if int(r["n_damaged"]) != 0:
+        failures.append(f"quasistatic: step {r['step']} damaged links; the check needs elastic steps")
+    if int(r["snes_its"]) != 1:
+        failures.append(f"quasistatic: step {r['step']} took {r['snes_its']} Newton iterations, an elastic step needs 1")
+    if int(r["ksp_its"]) > limit:
+        failures.append(f"quasistatic: step {r['step']} took {r['ksp_its']} GMRES iterations, baseline {QS_BASELINE}")
 if failures:
     print("\n".join("FAIL: " + f for f in failures))
     sys.exit(1)
