@@ -120,17 +120,22 @@ QuasiStaticSolver::QuasiStaticSolver(const Model& model, QuasiStaticSettings set
 
   // SNES: Newton with line search; GMRES (the consistent tangent is
   // nonsymmetric, indefinite after the peak) preconditioned by the stabilised
-  // Jacobian: factorised directly for the smallest cells, by GAMG beyond. A
-  // periodic 3D cell fills its factor almost densely (N = 400, 2 406 DOFs: 1.6e6
-  // entries, 11x the matrix; 0.3 s per factorisation, one per Newton
-  // iteration), while GAMG's set-up costs milliseconds there: 20 steps through
-  // the peak took 14 s with GAMG against 218 s with MUMPS LU (bench/RESULTS.md,
-  // "Quasi-static"). A linear solve GAMG cannot finish is retried with the
-  // factorisation (fallback_direct()). Not yet good enough at N = 1e4: there
-  // GMRES with GAMG stalls at ~2e-3 of the first residual (CG, right
-  // preconditioning, a field split of the control rows and the homogenization's
-  // GAMG settings likewise; measured), so every step falls back to LU.
-  // Command-line options override all of it.
+  // Jacobian: factorised directly for the smallest cells, by a field split with
+  // GAMG on the particles beyond (use_split_preconditioner()). A periodic 3D
+  // cell fills its factor almost densely (N = 400, 2 406 DOFs: 1.6e6 entries,
+  // 11x the matrix; 0.3 s per factorisation, one per Newton iteration), while
+  // GAMG's set-up costs milliseconds there: 20 steps through the peak took 14 s
+  // with GAMG against 218 s with MUMPS LU (bench/RESULTS.md, "Quasi-static").
+  // GMRES is right-preconditioned, so that it converges on the true residual
+  // (the preconditioned one carries the zero-energy modes' components amplified
+  // by 1/ε: at N = 10⁴ it stagnates at ~1e-8 of its start), with modified
+  // Gram-Schmidt and a restart of 60: with classical Gram-Schmidt the Krylov
+  // basis loses orthogonality on these nearly singular Jacobians (a longer
+  // restart then needed more iterations, not fewer); measured at N = 10⁴,
+  // elastic steps: 66 iterations (left, classical, restart 30) → 40 (right,
+  // modified, restart 100). A linear solve the iterative solver cannot finish
+  // is retried with the factorisation on cells small enough for it
+  // (fallback_direct()). Command-line options override all of it.
   LF_PETSC(SNESCreate(model_.comm, snes_.out()));
   LF_PETSC(SNESSetType(snes_, SNESNEWTONLS));
   LF_PETSC(SNESSetFunction(snes_, nullptr, &QuasiStaticSolver::form_function, this));
@@ -138,13 +143,16 @@ QuasiStaticSolver::QuasiStaticSolver(const Model& model, QuasiStaticSettings set
   KSP ksp;
   LF_PETSC(SNESGetKSP(snes_, &ksp));
   LF_PETSC(KSPSetType(ksp, KSPGMRES));
+  LF_PETSC(KSPSetPCSide(ksp, PC_RIGHT));
+  LF_PETSC(KSPGMRESSetOrthogonalization(ksp, KSPGMRESModifiedGramSchmidtOrthogonalization));
+  LF_PETSC(KSPGMRESSetRestart(ksp, 60));
   LF_PETSC(KSPSetTolerances(ksp, 1e-10, 1e-300, PETSC_DEFAULT, 500));
   PC pc;
   LF_PETSC(KSPGetPC(ksp, &pc));
   if (model_.n_nodes() * kDofsPerNode <= kDirectDofs)
     use_direct_factorisation(pc);
   else
-    LF_PETSC(PCSetType(pc, PCGAMG));
+    use_split_preconditioner(pc);
   // Read now so that solver_description() names what the options chose; run()
   // reads them again after setting its tolerances.
   LF_PETSC(SNESSetFromOptions(snes_));
@@ -395,6 +403,15 @@ QuasiStaticOutcome QuasiStaticSolver::run(const std::vector<LoadSegment>& segmen
   for (const auto& s : segments) emax = std::max({emax, std::abs(s.target), s.target_all.cwiseAbs().maxCoeff()});
   const double f_scale = kmax * area * (emax > 0 ? emax : 1.0);
   LF_PETSC(SNESSetTolerances(snes_, 1e-10 * f_scale, 1e-9, 1e-14, 25, 100000));
+  {
+    // The linear solve stops well below the Newton tolerance in absolute
+    // terms too: a Newton iteration that starts just above it would otherwise
+    // ask GMRES for 1e-10 of an already tiny residual, below rounding, and
+    // fail after 500 iterations (seen at N = 10⁴).
+    KSP ksp;
+    LF_PETSC(SNESGetKSP(snes_, &ksp));
+    LF_PETSC(KSPSetTolerances(ksp, PETSC_DEFAULT, 1e-2 * 1e-10 * f_scale, PETSC_DEFAULT, PETSC_DEFAULT));
+  }
   LF_PETSC(SNESSetFromOptions(snes_));
   {
     // The line search and iteration limit chosen (in code or by options), put

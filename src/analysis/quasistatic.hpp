@@ -182,8 +182,12 @@ class QuasiStaticSolver {
   /// The SNES's own KSP back after fallback_direct() (nothing otherwise).
   void restore_preconditioner();
   static void use_direct_factorisation(PC pc);
+  /// GAMG on the particle rows, LU on the frame rows, additively (beyond kDirectDofs).
+  void use_split_preconditioner(PC pc);
   /// Cells up to this many DOFs are factorised directly by default (N = 200).
   static constexpr PetscInt kDirectDofs = 1206;
+  /// The largest system fallback_direct() factorises (N ≈ 4 000 particles).
+  static constexpr PetscInt kDirectRetryDofs = 24006;
 
   const Model& model_;
   QuasiStaticSettings settings_;

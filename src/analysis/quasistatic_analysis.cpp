@@ -41,7 +41,8 @@ ParamSpec params() {
       .value(400);
   s.integer("direct_retry",
             "1: a step whose linear solve fails with an iterative preconditioner (the default beyond 200 particles) "
-            "is retried with a direct factorisation; 0: such a step is cut (memory-bound cells)")
+            "is retried with a direct factorisation (cells up to 4000 particles; larger ones cut the step); 0: such a "
+            "step is cut (memory-bound cells)")
       .min(0)
       .max(1)
       .value(1);

@@ -1,9 +1,13 @@
 // The linear solver inside the quasi-static Newton iterations (quasistatic.hpp):
 // GMRES on the Jacobian, preconditioned by the stabilised Jacobian P_,
-// factorised directly (MUMPS LU) for the smallest cells and by GAMG (block
-// size 6, the rigid-body near null space) beyond; and the direct solver that
-// a step falls back to when GAMG leaves GMRES short (fallback_direct()).
+// factorised directly (MUMPS LU) for the smallest cells and by a field split
+// beyond (GAMG on the particles, LU on the six frame strains); and the direct
+// solver that a step falls back to when GAMG leaves GMRES short
+// (fallback_direct()).
+#include <vector>
+
 #include "analysis/quasistatic.hpp"
+#include "fem/linear_solver.hpp"
 
 namespace linkfem {
 
@@ -14,6 +18,62 @@ void QuasiStaticSolver::use_direct_factorisation(PC pc) {
 #endif
 }
 
+// Why split: the frame-strain rows couple to every particle that has a periodic
+// link, so they are dense (N = 10⁴: ~10⁴ entries each). GAMG on the whole
+// Jacobian carries them into every coarse level, where its Galerkin products
+// slow down with them (N = 10⁴: 2.5 s per set-up, one per Newton iteration,
+// 0.5 s per level in MatPtAP). Split off, the particle block is as sparse as
+// the homogenization's and gets the same GAMG (block size 6, rigid-body near
+// null space, LinkFEM's coarsening defaults); the 6×6 frame block is factorised
+// (redundant LU). The additive split leaves out the two coupling blocks, a
+// perturbation of rank ≤ 12, which costs GMRES a few iterations, not more.
+void QuasiStaticSolver::use_split_preconditioner(PC pc) {
+  PetscInt lo, hi;
+  LF_PETSC(MatGetOwnershipRange(P_, &lo, &hi));
+  std::vector<PetscInt> particle_rows, frame_rows;
+  for (PetscInt r = lo; r < hi; ++r) (r >= e0_ ? frame_rows : particle_rows).push_back(r);
+  PetscIS particles, frame;
+  LF_PETSC(ISCreateGeneral(model_.comm, PetscInt(particle_rows.size()), particle_rows.data(), PETSC_COPY_VALUES,
+                           particles.out()));
+  LF_PETSC(ISSetBlockSize(particles, kDofsPerNode));
+  LF_PETSC(ISCreateGeneral(model_.comm, PetscInt(frame_rows.size()), frame_rows.data(), PETSC_COPY_VALUES,
+                           frame.out()));
+  // The rigid-body modes restricted to the particle rows (their frame entries
+  // are zero, so the restriction stays orthonormal); PCFIELDSPLIT hands a
+  // null space composed on a split's IS to that split's matrix.
+  {
+    PetscNullSpace whole = rigid_body_modes(model_, P_);
+    PetscBool has_constant;
+    PetscInt n;
+    const Vec* modes;
+    LF_PETSC(MatNullSpaceGetVecs(whole, &has_constant, &n, &modes));
+    std::vector<PetscVec> sub(static_cast<size_t>(n));
+    std::vector<Vec> raw(static_cast<size_t>(n));
+    for (PetscInt k = 0; k < n; ++k) {
+      Vec view;
+      LF_PETSC(VecGetSubVector(modes[k], particles, &view));
+      LF_PETSC(VecDuplicate(view, sub[k].out()));
+      LF_PETSC(VecCopy(view, sub[k]));
+      LF_PETSC(VecRestoreSubVector(modes[k], particles, &view));
+      raw[k] = sub[k];
+    }
+    PetscNullSpace nsp;
+    LF_PETSC(MatNullSpaceCreate(model_.comm, PETSC_FALSE, n, raw.data(), nsp.out()));
+    LF_PETSC(PetscObjectCompose((PetscObject)particles.get(), "nearnullspace", (PetscObject)nsp.get()));
+  }
+  LF_PETSC(PCSetType(pc, PCFIELDSPLIT));
+  LF_PETSC(PCFieldSplitSetType(pc, PC_COMPOSITE_ADDITIVE));
+  LF_PETSC(PCFieldSplitSetIS(pc, "particles", particles));
+  LF_PETSC(PCFieldSplitSetIS(pc, "frame", frame));
+  const char* prefix = nullptr;
+  LF_PETSC(PCGetOptionsPrefix(pc, &prefix));
+  const std::string p = prefix ? prefix : "";
+  default_option(p + "fieldsplit_particles_", "pc_type", "gamg");
+  default_gamg_coarsening(p + "fieldsplit_particles_");
+  default_gamg_eigen_estimate(p + "fieldsplit_particles_");
+  default_option(p + "fieldsplit_frame_", "pc_type", "redundant");
+}
+
 bool QuasiStaticSolver::fallback_direct(SNESConvergedReason reason, PetscInt its, long step) {
   // Past the peak the consistent tangent is indefinite and, near separation,
   // nearly singular; an AMG preconditioner built for the elastic operator may
@@ -22,7 +82,11 @@ bool QuasiStaticSolver::fallback_direct(SNESConvergedReason reason, PetscInt its
   // Jacobian, so GMRES converges again; it is dear (O(N^2) for a 3D periodic
   // cell), hence only for the step that needs it. It is a second KSP (options
   // prefix direct_), swapped in, so the first keeps its set-up for later steps.
-  if (reason != SNES_DIVERGED_LINEAR_SOLVE || !settings_.control.direct_retry || direct_retry_ || !fault_.empty())
+  // Beyond kDirectRetryDofs a factorisation costs more than cutting the step:
+  // at N = 10⁴ (60 000 DOFs) MUMPS LU took over 10 minutes and 2.6 GB, against
+  // 0.3 s at N = 400 (O(n²) work for a 3D periodic cell, ~30 s at N = 4 000).
+  if (reason != SNES_DIVERGED_LINEAR_SOLVE || !settings_.control.direct_retry || direct_retry_ || !fault_.empty() ||
+      model_.n_nodes() * kDofsPerNode > kDirectRetryDofs)
     return false;
   KSP ksp;
   PC pc;

@@ -205,11 +205,8 @@ PetscNullSpace rigid_body_modes(const Model& m, Mat P) {
   return nsp;
 }
 
-/// Sets option `name` under the KSP's prefix to `value` unless the user gave it.
-static void default_option(KSP ksp, const char* name, const char* value) {
-  const char* prefix = nullptr;
-  LF_PETSC(KSPGetOptionsPrefix(ksp, &prefix));
-  const std::string full = std::string("-") + (prefix ? prefix : "") + name;
+void default_option(const std::string& prefix, const char* name, const char* value) {
+  const std::string full = "-" + prefix + name;
   PetscBool set = PETSC_FALSE;
   LF_PETSC(PetscOptionsHasName(nullptr, nullptr, full.c_str(), &set));
   if (!set) LF_PETSC(PetscOptionsSetValue(nullptr, full.c_str(), value));
@@ -225,9 +222,9 @@ static void default_option(KSP ksp, const char* name, const char* value) {
 ///   again; set-up 23 → 12 s for 15 iterations.
 /// Together: set-up + solves 59 → 28 s. Options the user gives win. Both are
 /// read by KSPSetFromOptions, so they go into the options database before it.
-static void default_gamg_coarsening(KSP ksp) {
-  default_option(ksp, "pc_gamg_threshold", "0.01");
-  default_option(ksp, "pc_gamg_square_graph", "2");
+void default_gamg_coarsening(const std::string& prefix) {
+  default_option(prefix, "pc_gamg_threshold", "0.01");
+  default_option(prefix, "pc_gamg_square_graph", "2");
 }
 
 /// GAMG's Chebyshev smoothers take λ_max of D⁻¹P from the Krylov estimate made
@@ -238,7 +235,16 @@ static void default_gamg_coarsening(KSP ksp) {
 /// converge the estimate (cost: a few fine-level products in the set-up); more is
 /// not better: at 200 the estimating CG broke down (DIVERGED_PC_FAILED) on the
 /// same cell. A value the user gives (-pc_gamg_esteig_ksp_max_it) wins.
-static void default_gamg_eigen_estimate(KSP ksp) { default_option(ksp, "pc_gamg_esteig_ksp_max_it", "50"); }
+void default_gamg_eigen_estimate(const std::string& prefix) {
+  default_option(prefix, "pc_gamg_esteig_ksp_max_it", "50");
+}
+
+/// The options prefix of a KSP ("" when it has none).
+static std::string prefix_of(KSP ksp) {
+  const char* prefix = nullptr;
+  LF_PETSC(KSPGetOptionsPrefix(ksp, &prefix));
+  return prefix ? prefix : "";
+}
 
 PetscKSP make_linear_solver(const Model& m, Mat A, Mat P, std::string* description) {
   PetscKSP ksp;
@@ -268,12 +274,12 @@ PetscKSP make_linear_solver(const Model& m, Mat A, Mat P, std::string* descripti
   // The near null space serves GAMG whether it is the default or chosen with -pc_type.
   PetscNullSpace nsp = rigid_body_modes(m, P);
   LF_PETSC(MatSetNearNullSpace(P, nsp));
-  default_gamg_coarsening(ksp);  // whether GAMG is the default or chosen with -pc_type
+  default_gamg_coarsening(prefix_of(ksp));  // whether GAMG is the default or chosen with -pc_type
   LF_PETSC(KSPSetFromOptions(ksp));
   // Read when the preconditioner is set up, so setting it now is in time.
   PetscBool is_gamg = PETSC_FALSE;
   LF_PETSC(PetscObjectTypeCompare((PetscObject)pc, PCGAMG, &is_gamg));
-  if (is_gamg) default_gamg_eigen_estimate(ksp);
+  if (is_gamg) default_gamg_eigen_estimate(prefix_of(ksp));
   if (description) {
     KSPType kt;
     PCType pt;

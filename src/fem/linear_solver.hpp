@@ -63,6 +63,18 @@ PetscNullSpace rigid_body_modes(const Model& m, Mat P);
 /// null space beyond; every -ksp_/-pc_ option overrides. Returns its description.
 PetscKSP make_linear_solver(const Model& m, Mat A, Mat P, std::string* description);
 
+/// Sets -<prefix><name> to value in the options database unless the user gave it.
+void default_option(const std::string& prefix, const char* name, const char* value);
+
+/// LinkFEM's GAMG coarsening defaults for the solver under `prefix` (graph
+/// threshold 0.01, squared graph on two levels; see linear_solver.cpp), to be
+/// set before the solver reads its options.
+void default_gamg_coarsening(const std::string& prefix);
+
+/// GAMG's λ_max estimate for the Chebyshev smoothers: 50 Krylov iterations
+/// (see linear_solver.cpp), read when the preconditioner is set up.
+void default_gamg_eigen_estimate(const std::string& prefix);
+
 /// Number of zero-energy modes of Kc (its nullity), from MUMPS's null-pivot
 /// detection on an LDLᵀ factorisation; -1 if MUMPS is not available.
 long count_zero_energy_modes(Mat Kc);

@@ -11,7 +11,7 @@ the AMG solver and checks
   - that the quasi-static tension of the same cell takes one Newton iteration per
     step while every link is elastic (the problem is linear there, so an exact
     Newton step solves it: more means a predictor or Jacobian fault), with the
-    GMRES + GAMG iterations per step against a recorded baseline (+20 %).
+    GMRES iterations per step against a recorded baseline (+20 %).
 usage: check_counts.py LINKFEM PACKING OUTDIR
 """
 import csv
@@ -29,9 +29,10 @@ RATIO = 1.05
 # Iterations per load case, measured: GAMG took 25 with PETSc's default graph
 # threshold and 17 with LinkFEM's default 0.01 (src/fem/linear_solver.cpp).
 BASELINE = {"direct": 2, "gamg": 17}
-# GMRES + GAMG iterations per elastic quasi-static step, measured (42 with the
-# affine predictor; before it, 2-3 Newton iterations and ~90 GMRES its per step).
-QS_BASELINE = 42
+# GMRES iterations per elastic quasi-static step with the default solver (field
+# split, GAMG on the particles), measured: 34. Before the affine predictor, 2-3
+# Newton iterations and 81-170 GMRES iterations per step.
+QS_BASELINE = 34
 QS_ELASTIC_STEPS = 4  # the first link reaches eps0 = 1e-4 after step 5 at 2e-5 per step
 
 os.makedirs(out, exist_ok=True)
@@ -92,7 +93,7 @@ with open(qdeck, "w") as f:
             'Material 1 LinkDamagePlastic kn 1.0 ks 0.25 eps0 1e-4 epsf 5e-4 c0 2e-4\n'
             'Load uniaxial angles 0 0 strain 3e-3 steps 150\n'
             f'Output dir "{os.path.join(out, "qs")}"\n')
-subprocess.run([exe, qdeck, "-linkfem_stop_after_step", str(QS_ELASTIC_STEPS), "-pc_type", "gamg"], check=True,
+subprocess.run([exe, qdeck, "-linkfem_stop_after_step", str(QS_ELASTIC_STEPS)], check=True,
                stdout=subprocess.DEVNULL)
 with open(os.path.join(out, "qs", "steps.csv")) as f:
     steps = list(csv.DictReader(f))

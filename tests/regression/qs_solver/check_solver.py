@@ -1,7 +1,7 @@
 """The quasi-static solver's defaults by size and its direct-factorisation
 retry, on the 400-particle packing (2 406 DOFs, past the 1 206 up to which the
 Jacobian is factorised directly):
- 1. the default names GAMG, and its curve through the peak (steps 1-11 of the
+ 1. the default names the field split (GAMG on the particles), and its curve through the peak (steps 1-11 of the
     rotation study's tension deck: elastic, first damage at step 5, the peak
     at step 11) equals the curve with MUMPS LU to 1e-8 of the peak, with the
     same dissipation and the same damaged links;
@@ -39,7 +39,9 @@ Output dir "{out}/{name}"
 def same_curve(label, a, b, n):
     peak = np.abs(a["S_load"][:n]).max()
     ds = np.abs(a["S_load"][:n] - b["S_load"][:n]).max() / peak
-    dd = np.abs(a["dissipated"][:n] - b["dissipated"][:n]).max() / max(a["dissipated"][:n].max(), 1e-300)
+    # On elastic steps D is rounding of w_ext - w_stored: scale by 1e-3 of the work then.
+    scale = max(np.abs(a["dissipated"][:n]).max(), 1e-3 * np.abs(a["w_ext"][:n]).max())
+    dd = np.abs(a["dissipated"][:n] - b["dissipated"][:n]).max() / scale
     ok = check(label + ": same stresses", len(b["step"]) >= n and ds <= 1e-8, f"max |dS'| / peak = {ds:.2e}")
     ok &= check(label + ": same dissipation", dd <= 1e-8, f"max |dD| / D = {dd:.2e}")
     ok &= check(label + ": same damage", (a["n_damaged"][:n] == b["n_damaged"][:n]).all(),
@@ -49,7 +51,7 @@ def same_curve(label, a, b, n):
 
 log_g, g = case("gamg", "", [], 11)
 log_lu, lu = case("lu", "", ["-pc_type", "lu", "-pc_factor_mat_solver_type", "mumps"], 11)
-ok = check("default is GAMG", "gmres + gamg" in log_g, "the solver line of the default run")
+ok = check("default is the GAMG field split", "gmres + fieldsplit" in log_g, "the solver line of the default run")
 ok &= check("LU when asked", "gmres + lu" in log_lu, "the solver line of the -pc_type lu run")
 ok &= check("through the peak", int(lu["n_damaged"][-1]) > 0 and lu["S_load"][-1] >= lu["S_load"][-2] - 1e-12,
             f"{int(lu['n_damaged'][-1])} damaged links at step 11")
