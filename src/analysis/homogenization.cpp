@@ -8,6 +8,7 @@
 
 #include "analysis/homogenization_operators.hpp"
 #include "elements/particle_link.hpp"
+#include "fem/affine_field.hpp"
 #include "fem/assembler.hpp"
 #include "fem/linear_solver.hpp"
 #include "fem/nonfinite.hpp"
@@ -16,38 +17,18 @@ namespace linkfem {
 
 namespace {
 
-/// The displacement gradient of unit Voigt strain k in the convention of (7):
-/// H = [[Ex, Exy, 0], [0, Ey, Eyz], [Ezx, 0, Ez]].
-Mat3 unit_gradient(int k) {
-  static const int row[6] = {0, 1, 2, 1, 2, 0}, col[6] = {0, 1, 2, 2, 0, 1};
-  Mat3 H = Mat3::Zero();
-  H(row[k], col[k]) = 1.0;
-  return H;
-}
-
+/// The affine state of unit Voigt strain k (the control node at E = e_k, the
+/// particles on the affine field of e_k): the start of load case k.
 void affine_guess(const Model& m, int k, Vec x) {
-  const Mat3 H = unit_gradient(k);
-  const Mat3 W = 0.5 * (H - H.transpose());
-  const Vec3 omega(W(2, 1), W(0, 2), W(1, 0));
-  const Vec3 x0 = m.node_x[m.pinned_node];
+  LF_PETSC(VecZeroEntries(x));
+  const Vec6 e = Vec6::Unit(k);
+  const PetscInt row = PetscInt(kDofsPerNode * m.control_node + k);
   PetscInt lo, hi;
   LF_PETSC(VecGetOwnershipRange(x, &lo, &hi));
-  PetscScalar* a;
-  LF_PETSC(VecGetArray(x, &a));
-  for (PetscInt i = lo; i < hi; ++i) a[i - lo] = 0;
-  for (Index n = lo / kDofsPerNode; n < hi / kDofsPerNode; ++n) {
-    PetscScalar* b = a + (kDofsPerNode * n - lo);
-    if (n == m.control_node) {
-      b[k] = 1.0;
-      continue;
-    }
-    const Vec3 u = H * (m.node_x[n] - x0);
-    for (int d = 0; d < 3; ++d) {
-      b[d] = u[d];
-      b[3 + d] = omega[d];
-    }
-  }
-  LF_PETSC(VecRestoreArray(x, &a));
+  if (row >= lo && row < hi) LF_PETSC(VecSetValue(x, row, 1.0, INSERT_VALUES));
+  LF_PETSC(VecAssemblyBegin(x));
+  LF_PETSC(VecAssemblyEnd(x));
+  add_affine_field(m, x, e);
 }
 
 /// "load case 4 (ε_yz = 1)", for messages.
