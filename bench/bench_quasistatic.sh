@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Quasi-static tension of a periodic cell (issue 9): the rotation study's
 # material (k_N = 1, k_S = 0.25, eps0 1e-4, epsf 5e-4, c0 2e-4, I_R 1.05),
-# uniaxial tension along x to 3e-3 in 150 nominal steps, stop at 1 % of the peak.
+# uniaxial tension along x to 3e-3 in 150 nominal steps (env STEPS: another
+# count; 600 for N >= 1e4, where 2e-5 per step makes Newton fail at the damage
+# onset), stop at 1 % of the peak.
 # Wall time, committed steps, Newton and GMRES iterations, cuts, time per step
 # and per Newton iteration, the -log_view times of the SNES phases, peak memory.
 # Usage: bench/bench_quasistatic.sh [BUILD] [N] [MAX_STEPS] [extra linkfem options]
@@ -26,7 +28,7 @@ Analysis quasistatic stop_ratio 0.01 vtk_every 0 checkpoint_every 0
 Packing file "$pack"
 Links ratio 1.05 material 1
 Material 1 LinkDamagePlastic kn 1.0 ks 0.25 eps0 1e-4 epsf 5e-4 c0 2e-4
-Load uniaxial angles 0 0 strain 3e-3 steps 150
+Load uniaxial angles 0 0 strain 3e-3 steps ${STEPS:-150}
 Output dir "$dir/out"
 DECK
 stop=()
@@ -36,10 +38,10 @@ rc=0
 /usr/bin/time -f "%M" -o "$dir/rss" "$exe" "$dir/deck.in" -log_view ":$dir/log.txt" "${stop[@]}" "${EXTRA[@]}" \
   > "$dir/stdout" 2>&1 || rc=$?
 t1=$(date +%s.%N)
-[ -f "$out" ] || echo "n,max_steps,extra,rc,wall_s,steps,snes_its,ksp_its,cuts,s_per_step,s_per_newton,snes_solve_s,jacobian_s,function_s,pc_setup_s,ksp_solve_s,peak_rss_mb,peak_stress,end_over_peak,solver" > "$out"
-/usr/bin/python3 - "$dir" "$N" "$MAX_STEPS" "${EXTRA[*]:-}" "$rc" "$t0" "$t1" <<'PY' | tee -a "$out"
+[ -f "$out" ] || echo "n,nominal_steps,max_steps,extra,rc,wall_s,steps,snes_its,ksp_its,cuts,s_per_step,s_per_newton,snes_solve_s,jacobian_s,function_s,pc_setup_s,ksp_solve_s,peak_rss_mb,peak_stress,end_over_peak,solver" > "$out"
+/usr/bin/python3 - "$dir" "$N" "${STEPS:-150}" "$MAX_STEPS" "${EXTRA[*]:-}" "$rc" "$t0" "$t1" <<'PY' | tee -a "$out"
 import csv, re, sys
-d, n, ms, extra, rc, t0, t1 = sys.argv[1:8]
+d, n, nominal, ms, extra, rc, t0, t1 = sys.argv[1:9]
 rows = list(csv.DictReader(open(f"{d}/out/steps.csv")))
 wall = float(t1) - float(t0)
 snes = sum(int(r["snes_its"]) for r in rows); ksp = sum(int(r["ksp_its"]) for r in rows)
@@ -53,7 +55,7 @@ for line in open(f"{d}/log.txt"):
 solver = next((l.split(",")[-1].strip() for l in open(f"{d}/stdout") if l.startswith("quasistatic:")), "")
 rss = int(open(f"{d}/rss").read().split()[-1]) / 1024
 g = lambda k: round(ev.get(k, 0.0), 2)
-print(",".join(str(x) for x in [n, ms, '"' + extra + '"', rc, round(wall, 1), len(rows), snes, ksp, cuts,
+print(",".join(str(x) for x in [n, nominal, ms, '"' + extra + '"', rc, round(wall, 1), len(rows), snes, ksp, cuts,
       round(wall / max(len(rows), 1), 3), round(wall / max(snes, 1), 4), g("SNESSolve"), g("SNESJacobianEval"),
       g("SNESFunctionEval"), g("PCSetUp"), g("KSPSolve"), round(rss, 1), f"{max(s):.6e}",
       f"{s[-1] / max(s):.4f}", '"' + solver + '"']))
