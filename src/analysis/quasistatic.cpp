@@ -132,10 +132,11 @@ QuasiStaticSolver::QuasiStaticSolver(const Model& model, QuasiStaticSettings set
   // Gram-Schmidt and a restart of 60: with classical Gram-Schmidt the Krylov
   // basis loses orthogonality on these nearly singular Jacobians (a longer
   // restart then needed more iterations, not fewer); measured at N = 10⁴,
-  // elastic steps: 66 iterations (left, classical, restart 30) → 40 (right,
-  // modified, restart 100). A linear solve the iterative solver cannot finish
-  // is retried with the factorisation on cells small enough for it
-  // (fallback_direct()). Command-line options override all of it.
+  // elastic steps: 66 iterations (left, classical, restart 30) → 52 (right,
+  // modified, restart 30) → 40 (right, modified, restart 60 or 100). A linear
+  // solve the iterative solver cannot finish is retried with the factorisation
+  // on cells small enough for it (fallback_direct()). Command-line options
+  // override all of it.
   LF_PETSC(SNESCreate(model_.comm, snes_.out()));
   LF_PETSC(SNESSetType(snes_, SNESNEWTONLS));
   LF_PETSC(SNESSetFunction(snes_, nullptr, &QuasiStaticSolver::form_function, this));
