@@ -95,6 +95,9 @@ bool QuasiStaticSolver::fallback_direct(SNESConvergedReason reason, PetscInt its
   PetscBool factor = PETSC_FALSE;
   LF_PETSC(PetscObjectTypeCompareAny((PetscObject)pc, &factor, PCLU, PCCHOLESKY, ""));
   if (factor) return false;
+  // Named before the swap: afterwards SNES's KSP is the direct one, whose
+  // converged reason is that of its last use, not of this failure.
+  const std::string why = rejection_reason(reason, its);
   if (!direct_ksp_) {
     PetscReal rtol, abstol, dtol;
     PetscInt maxit;
@@ -114,8 +117,7 @@ bool QuasiStaticSolver::fallback_direct(SNESConvergedReason reason, PetscInt its
   LF_PETSC(SNESSetKSP(snes_, direct_ksp_));
   direct_retry_ = true;
   if (notice_)
-    notice_("retry: step " + std::to_string(step) + " (" + rejection_reason(reason, its) +
-            ") with a direct factorisation of the Jacobian");
+    notice_("retry: step " + std::to_string(step) + " (" + why + ") with a direct factorisation of the Jacobian");
   return true;
 }
 

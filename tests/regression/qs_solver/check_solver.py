@@ -60,6 +60,11 @@ ok &= same_curve("GAMG against LU", lu, g, 11)
 log_r, r = case("retry", "", ["-ksp_max_it", "10"], 4)
 n_retry = log_r.count("with a direct factorisation")
 ok &= check("retried with the factorisation on every step", n_retry == 4, f"{n_retry} retries in 4 steps")
+# Each retry names the failure of the iterative solve (GMRES stopped at 10
+# iterations), not the reason the factorising KSP kept from its last step.
+named = [l for l in log_r.splitlines() if "with a direct factorisation" in l]
+ok &= check("each retry names the iterative failure", all("linear solver DIVERGED_ITS" in l for l in named),
+            "; ".join(l.split("(")[1].split(")")[0] for l in named))
 ok &= same_curve("retried against LU", lu, r, 4)
 
 log_n, _ = case("no_retry", "direct_retry 0", ["-ksp_max_it", "10"], 4, expect_rc=4)
