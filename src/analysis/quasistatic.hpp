@@ -51,10 +51,11 @@ struct StepControl {
   /// the driven strain (and its secant retry). Failures of other kinds are
   /// halved down to min_factor. min_factor or less: the same floor for all.
   double dissipation_stall_factor = 1.0 / 16;
-  /// A step whose linear solve fails with an iterative preconditioner (GAMG,
-  /// the default beyond N = 200) is retried with a direct factorisation, kept
-  /// for the rest of that step's attempts but the secant one
-  /// (quasistatic_preconditioner.cpp). Off: such a step is cut.
+  /// A step whose linear solve fails with an iterative preconditioner (the
+  /// GAMG field split, the default beyond N = 200) is retried with a direct
+  /// factorisation on cells up to kDirectRetryDofs, kept for the rest of that
+  /// step's attempts but the secant one (quasistatic_preconditioner.cpp).
+  /// Off, or on larger cells: such a step is cut.
   bool direct_retry = true;
 };
 

@@ -38,11 +38,13 @@ void QuasiStaticSolver::use_split_preconditioner(PC pc) {
   LF_PETSC(ISSetBlockSize(particles, kDofsPerNode));
   LF_PETSC(ISCreateGeneral(model_.comm, PetscInt(frame_rows.size()), frame_rows.data(), PETSC_COPY_VALUES,
                            frame.out()));
-  // The rigid-body modes restricted to the particle rows (their frame entries
-  // are zero, so the restriction stays orthonormal); PCFIELDSPLIT hands a
-  // null space composed on a split's IS to that split's matrix.
+  // The rigid-body modes the constructor attached to P_, restricted to the
+  // particle rows (their frame entries are zero, so the restriction stays
+  // orthonormal); PCFIELDSPLIT hands a null space composed on a split's IS to
+  // that split's matrix.
   {
-    PetscNullSpace whole = rigid_body_modes(model_, P_);
+    MatNullSpace whole;
+    LF_PETSC(MatGetNearNullSpace(P_, &whole));
     PetscBool has_constant;
     PetscInt n;
     const Vec* modes;
