@@ -31,23 +31,31 @@ Vec3 skew_rotation(const Mat3& H) {
   return Vec3(W(2, 1), W(0, 2), W(1, 0));
 }
 
-std::vector<char> boundary_nodes(const Model& m, double layer) {
-  std::vector<char> b(m.n_particle_nodes, 0);
-  for (Index n = 0; n < m.n_particle_nodes; ++n) {
-    const Vec3& x = m.node_x[n];
+/// Whether particle node n (owned or ghost) lies in the boundary layer.
+struct BoundaryLayer {
+  const Model& m;
+  double layer;
+  bool operator[](Index n) const {
+    const Vec3& x = m.x(n);
     for (int d = 0; d < 3; ++d)
-      if (x[d] <= layer || m.cell[d] - x[d] <= layer) b[n] = 1;
+      if (x[d] <= layer || m.cell[d] - x[d] <= layer) return true;
+    return false;
   }
-  return b;
-}
+};
 
 }  // namespace
 
 KinematicHomogenizationResult homogenize_kinematic(const Model& model, double layer) {
   KinematicHomogenizationResult res;
   res.layer = layer;
-  const std::vector<char> boundary = boundary_nodes(model, layer);
-  for (char b : boundary) (b ? res.n_boundary : res.n_interior) += 1;
+  const BoundaryLayer boundary{model, layer};
+  {
+    long count[2] = {0, 0};  // boundary, interior
+    for (Index n = model.owned_begin(); n < model.owned_particle_end(); ++n) ++count[boundary[n] ? 0 : 1];
+    MPI_Allreduce(MPI_IN_PLACE, count, 2, MPI_LONG, MPI_SUM, model.comm);
+    res.n_boundary = count[0];
+    res.n_interior = count[1];
+  }
   const Vec3 centre = 0.5 * model.cell;
 
   // The reading D_open needs every link through a face to join prescribed particles.
@@ -119,7 +127,7 @@ KinematicHomogenizationResult homogenize_kinematic(const Model& model, double la
         const Index n = row / kDofsPerNode;
         const int c = int(row % kDofsPerNode);
         if (n == model.control_node) a[row - lo] = E[c];
-        else if (boundary[n]) a[row - lo] = c < 3 ? (H * (model.node_x[n] - centre))[c] : w[c - 3];
+        else if (boundary[n]) a[row - lo] = c < 3 ? (H * (model.x(n) - centre))[c] : w[c - 3];
       }
       LF_PETSC(VecRestoreArray(xp, &a));
     }
@@ -140,8 +148,8 @@ KinematicHomogenizationResult homogenize_kinematic(const Model& model, double la
       if (ls.link->element->num_nodes() == 3) return;
       s[1] += fl;
       const auto nd = ls.link->element->nodes();
-      if (boundary[nd[1]]) s[2] += F * (model.node_x[nd[1]] - centre).transpose();
-      if (boundary[nd[0]]) s[2] -= F * (model.node_x[nd[0]] - centre).transpose();
+      if (boundary[nd[1]]) s[2] += F * (model.x(nd[1]) - centre).transpose();
+      if (boundary[nd[0]]) s[2] -= F * (model.x(nd[0]) - centre).transpose();
     });
     if (const std::string bad = bad_link.describe(); !bad.empty())
       throw std::runtime_error("kinematic homogenization: " + load_case + ": the link stress is not finite at " + bad);

@@ -40,7 +40,7 @@ class KinematicRunner : public AnalysisRunner {
   int run(RunContext& ctx) override {
     const Model& m = ctx.model;
     double rmax = 0;
-    for (double r : m.node_radius) rmax = std::max(rmax, r);
+    for (double r : m.local_radius) rmax = std::max(rmax, r);
     MPI_Allreduce(MPI_IN_PLACE, &rmax, 1, MPI_DOUBLE, MPI_MAX, m.comm);
     const HomogenizationResult per = homogenize(m);
     const KinematicHomogenizationResult kin = homogenize_kinematic(m, layer_ * rmax);

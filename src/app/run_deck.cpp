@@ -15,6 +15,7 @@
 #include "model/model_input.hpp"
 #include "registry/analysis_registry.hpp"
 #include "registry/plugin_loader.hpp"
+#include "util/collective_error.hpp"
 
 namespace linkfem {
 
@@ -81,12 +82,14 @@ int run(int argc, char** argv, bool root) {
   deck.path = cl.deck;
   deck.text = read_file_collective(cl.deck, SourceLoc{}, cl.max_input_bytes, PETSC_COMM_WORLD);
   deck.records = tokenize_deck(deck.text, deck.path);
+  // Only rank 0 reads (or generates) the packing; build_model deals it out.
   const auto reader = [&](const std::string& path, const SourceLoc& where) {
-    return read_file_collective(path, where, cl.max_input_bytes, PETSC_COMM_WORLD);
+    return read_file_collective(path, where, cl.max_input_bytes, PETSC_COMM_SELF);
   };
   // Relative to the working directory, then LINKFEM_PLUGIN_PATH.
   for (const auto& p : cl.plugins) find_and_load_plugin(p, "", SourceLoc{});
-  const ModelInput input = read_model_input(deck, reader);
+  ModelInput input;
+  agree_on_input_errors(PETSC_COMM_WORLD, [&] { input = read_model_input(deck, reader, root); });
   const AnalysisFactory* analysis = AnalysisRegistry::instance().find(input.analysis);
   if (!cl.restart.empty()) {
     if (input.analysis != "quasistatic")
@@ -100,6 +103,8 @@ int run(int argc, char** argv, bool root) {
   Model model;  // an analysis that makes its own models gets an empty one
   model.comm = PETSC_COMM_WORLD;
   if (analysis->builds_model) model = build_model(input, PETSC_COMM_WORLD, partition_method_from_options());
+  input.packing.x = {};  // the model holds what each rank needs
+  input.packing.r = {};
   const double t_model = MPI_Wtime();
 
   RunContext ctx{model, input, cl.output_dir.empty() ? input.output_dir : cl.output_dir, root, {}};

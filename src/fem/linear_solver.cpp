@@ -93,7 +93,7 @@ PetscVec stabilisation_shift(const Model& m, Mat K, const Constraints& c, double
   MPI_Allreduce(sum.data(), mean.data(), kDofsPerNode, MPI_DOUBLE, MPI_SUM, m.comm);
   // A component with zero stiffness everywhere (e.g. rotations when k_S = 0)
   // borrows the scale of the translations, times the squared radius.
-  const double r0 = m.node_radius.empty() ? 1.0 : m.node_radius[0];
+  const double r0 = m.first_radius;
   for (int k = 0; k < kDofsPerNode; ++k) {
     mean[k] /= double(m.n_particle_nodes);
     if (!(mean[k] > 0)) mean[k] = (k < 3 ? 1.0 : r0 * r0) * std::max({mean[0], mean[1], mean[2], 1e-300});
@@ -182,7 +182,7 @@ PetscNullSpace rigid_body_modes(const Model& m, Mat P) {
         b[k] = 1.0;
       } else {
         const Vec3 w = Vec3::Unit(k - 3);
-        const Vec3 u = w.cross(m.node_x[n] - centre);
+        const Vec3 u = w.cross(m.x(n) - centre);
         b[0] = u.x(); b[1] = u.y(); b[2] = u.z();
         b[k] = 1.0;
       }
@@ -351,7 +351,7 @@ std::vector<Index> mechanism_particles(const Model& m, KSP ksp, const Constraint
   for (Index n = lo / kDofsPerNode; n < hi / kDofsPerNode && n < m.n_particle_nodes; ++n) {
     double big = 0;
     for (int k = 0; k < kDofsPerNode; ++k) big = std::max(big, std::abs(a[kDofsPerNode * n + k - lo]));
-    if (big > 1e-3 * zmax) mine.push_back(long(m.node_particle[n]));
+    if (big > 1e-3 * zmax) mine.push_back(long(m.particle(n)));
   }
   LF_PETSC(VecRestoreArrayRead(z, &a));
   int n_mine = int(mine.size()), size = 1;

@@ -88,7 +88,9 @@ std::string dof_description(const Model& m, PetscInt row, DofMeaning meaning) {
            voigt_name(c);
   static const char* disp[6] = {"u", "v", "w", "φx", "φy", "φz"};
   static const char* force[6] = {"force f_x", "force f_y", "force f_z", "moment m_x", "moment m_y", "moment m_z"};
-  const Index particle = node >= 0 && size_t(node) < m.node_particle.size() ? m.node_particle[node] : node;
+  // Only the owner knows the particle behind a node: it tells the others.
+  long mine = node >= m.owned_begin() && node < m.owned_particle_end() ? long(m.particle(node)) : -1, particle = -1;
+  MPI_Allreduce(&mine, &particle, 1, MPI_LONG, MPI_MAX, m.comm);
   return "particle " + std::to_string(particle) + ", " + (meaning == DofMeaning::Force ? force[c] : disp[c]);
 }
 
@@ -119,8 +121,8 @@ std::string NonFiniteLinkFinder::describe() const {
   double buf[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0}, all[9];
   if (mine == first) {
     const auto nd = first_->element->nodes();
-    buf[0] = double(model_.node_particle[nd[0]]);
-    buf[1] = double(model_.node_particle[nd[1]]);
+    buf[0] = double(model_.particle(nd[0]));
+    buf[1] = double(model_.particle(nd[1]));
     buf[2] = first_->element->num_nodes() == 3 ? 1.0 : 0.0;
     for (int i = 0; i < 3; ++i) buf[3 + i] = strain_[i], buf[6 + i] = stress_[i];
   }

@@ -37,7 +37,8 @@ enum class DofMeaning {
 const char* voigt_name(int k);
 
 /// "particle 12 (input index), u" / "macroscopic strain ε_xy" for a global row
-/// of the model's DOF layout (6 per node, the control node last). Not collective.
+/// of the model's DOF layout (6 per node, the control node last). Collective
+/// over the model's communicator (the row's owner knows the particle).
 std::string dof_description(const Model& m, PetscInt row, DofMeaning meaning);
 
 /// "nan", "inf" or "-inf" (or the number, for a finite value).

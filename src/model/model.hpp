@@ -46,13 +46,19 @@ struct Model {
   Index n_particle_nodes = 0;
   Index control_node = 0;  ///< == n_particle_nodes: the last node
   Index pinned_node = 0;   ///< particle whose translations are fixed (removes rigid translation)
+  Vec3 pinned_x = Vec3::Zero();  ///< position of the pinned node (on every rank)
+  double first_radius = 1;       ///< radius of node 0 (on every rank): a length scale
   /// Node ownership: rank r owns nodes [node_begin[r], node_begin[r+1]); the
   /// control node belongs to the last rank.
   std::vector<Index> node_begin;
-  std::vector<Vec3> node_x;          ///< positions of all particle nodes (set-up data)
-  std::vector<Index> node_particle;  ///< input particle index of each node
-  std::vector<double> node_radius;
-  std::vector<ModelLink> links;      ///< the links this rank assembles
+  /// The particle nodes this rank knows: its own (in node order), then the
+  /// ghosts (the far ends of its links, ascending node numbers). Nothing here
+  /// is of the size of the whole model.
+  std::vector<Index> ghost_nodes;
+  std::vector<Vec3> local_x;          ///< positions, owned then ghosts
+  std::vector<Index> local_particle;  ///< input particle index, owned then ghosts
+  std::vector<double> local_radius;
+  std::vector<ModelLink> links;       ///< the links this rank assembles
   std::map<int, MaterialSlot> materials;
   ModelStats stats;
 
@@ -60,6 +66,19 @@ struct Model {
   int rank() const;
   Index owned_begin() const { return node_begin[rank()]; }
   Index owned_end() const { return node_begin[rank() + 1]; }
+  /// Owned particle nodes: [owned_begin(), owned_particle_end()) (the control node excluded).
+  Index owned_particle_end() const;
+  /// Whether this rank holds the data of particle node n (owned or ghost).
+  bool knows(Index n) const { return local_slot(n) >= 0; }
+  /// Position, radius and input particle index of an owned or ghost particle
+  /// node; std::out_of_range for a node this rank does not know.
+  const Vec3& x(Index n) const { return local_x[checked_slot(n)]; }
+  double radius(Index n) const { return local_radius[checked_slot(n)]; }
+  Index particle(Index n) const { return local_particle[checked_slot(n)]; }
+
+ private:
+  Index local_slot(Index n) const;  ///< −1 when unknown
+  Index checked_slot(Index n) const;
 };
 
 }  // namespace linkfem

@@ -83,7 +83,7 @@ std::string resolve_path(const std::string& deck_dir, const std::string& path) {
   return (fs::path(deck_dir) / path).lexically_normal().string();
 }
 
-ModelInput read_model_input(const Deck& deck, const TextFileReader& read_file) {
+ModelInput read_model_input(const Deck& deck, const TextFileReader& read_file, bool load_packing) {
   ModelInput in;
   in.deck_path = deck.path;
   in.deck_dir = std::filesystem::path(deck.path).parent_path().string();
@@ -231,7 +231,7 @@ ModelInput read_model_input(const Deck& deck, const TextFileReader& read_file) {
     const ParamValues v = parse_record(*packing_rec, {}, packing_spec());
     if (v.given("file")) {
       const std::string path = resolve_path(in.deck_dir, v.string("file"));
-      in.packing = parse_packing(read_file(path, v.loc("file")), path, cell);
+      if (load_packing) in.packing = parse_packing(read_file(path, v.loc("file")), path, cell);
       in.packing_source = path;
     } else {
       GeneratorOptions opt;
@@ -239,7 +239,7 @@ ModelInput read_model_input(const Deck& deck, const TextFileReader& read_file) {
       opt.seed = static_cast<std::uint64_t>(v.integer("seed"));
       opt.radius = v.real("radius");
       if (opt.n < 16) throw v.error("n", "the generator needs n >= 16");
-      in.packing = generate_packing(opt);
+      if (load_packing) in.packing = generate_packing(opt);
       in.packing_source = "generated (n " + std::to_string(opt.n) + ", seed " + std::to_string(opt.seed) + ")";
     }
   } else if (!particles.empty()) {
@@ -261,6 +261,7 @@ ModelInput read_model_input(const Deck& deck, const TextFileReader& read_file) {
     // element, without a place (or look like rattlers).
     check_coincident(in.packing, lines, deck.path);
     in.packing_source = "Particle records";
+    if (!load_packing) in.packing = Packing{};  // the deck is small; only rank 0 keeps its particles
   } else {
     throw InputError(SourceLoc{deck.path, 0, 0},
                      "no particles: expected a 'Packing file \"PATH\"' record, 'Packing generate n N', or "
@@ -276,8 +277,8 @@ ModelInput read_model_input(const Deck& deck, const TextFileReader& read_file) {
     if (!in.materials.count(id))
       throw InputError(loc, "reference to undefined Material " + std::to_string(id));
   };
-  if (in.links_rule) {
-    check_material(in.links_rule->material, in.links_rule->loc);
+  if (in.links_rule) check_material(in.links_rule->material, in.links_rule->loc);
+  if (in.links_rule && load_packing) {
     // The link search needs the cell to exceed the interaction range; say so at
     // the Links record rather than later without a place.
     const double rmax = *std::max_element(in.packing.r.begin(), in.packing.r.end());

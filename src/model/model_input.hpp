@@ -49,7 +49,7 @@ struct ModelInput {
   std::string deck_text;               ///< for provenance
   std::string analysis;                ///< Analysis type
   ParamValues analysis_params;
-  Packing packing;
+  Packing packing;                     ///< on rank 0 only, in a parallel run
   std::string packing_source;          ///< file path, "generated", or "Particle records"
   std::vector<long> particle_ids;      ///< ids of explicit Particle records (else 0..N-1)
   std::optional<LinksRule> links_rule;
@@ -61,8 +61,10 @@ struct ModelInput {
 
 /// Parse and validate the model records of a deck. `analysis_records` lists the
 /// record keywords the chosen analysis accepts (they are collected, not parsed).
-/// Throws InputError with file:line:col.
-ModelInput read_model_input(const Deck& deck, const TextFileReader& read_file);
+/// Throws InputError with file:line:col. Without `load_packing` the packing is
+/// neither read nor generated (ranks other than 0 of a parallel run: build_model
+/// takes the particles from rank 0) and the checks that need it are left out.
+ModelInput read_model_input(const Deck& deck, const TextFileReader& read_file, bool load_packing = true);
 
 /// Resolve a path relative to the deck's folder.
 std::string resolve_path(const std::string& deck_dir, const std::string& path);

@@ -239,9 +239,10 @@ void write_model(hid_t f, const Model& m, const std::string& deck_text, const st
   const hsize_t np = hsize_t(m.n_particle_nodes);
   const hsize_t b = hsize_t(std::min(m.owned_begin(), m.n_particle_nodes));
   const hsize_t e = hsize_t(std::min(m.owned_end(), m.n_particle_nodes));
-  std::vector<std::int64_t> pi(m.node_particle.begin() + long(b), m.node_particle.begin() + long(e));
-  std::vector<double> x, rad(m.node_radius.begin() + long(b), m.node_radius.begin() + long(e));
-  for (hsize_t n = b; n < e; ++n) x.insert(x.end(), m.node_x[n].data(), m.node_x[n].data() + 3);
+  // The owned nodes come first in the model's local arrays.
+  std::vector<std::int64_t> pi(m.local_particle.begin(), m.local_particle.begin() + long(e - b));
+  std::vector<double> x, rad(m.local_radius.begin(), m.local_radius.begin() + long(e - b));
+  for (hsize_t n = b; n < e; ++n) x.insert(x.end(), m.x(n).data(), m.x(n).data() + 3);
   const hid_t g = make_group(f, "nodes");
   write_rows(g, "particle_index", np, kOneD, b, e - b, pi.data());
   write_rows(g, "x", np, 3, b, e - b, x.data());
@@ -255,7 +256,7 @@ void write_model(hid_t f, const Model& m, const std::string& deck_text, const st
   for (const auto& l : m.links) {
     const auto nd = l.element->nodes();
     gid.push_back(l.global_id);
-    ends.insert(ends.end(), {m.node_particle[nd[0]], m.node_particle[nd[1]]});
+    ends.insert(ends.end(), {m.particle(nd[0]), m.particle(nd[1])});
     nodes.insert(nodes.end(), {nd[0], nd[1]});
     Eigen::Vector3i k = Eigen::Vector3i::Zero();
     if (const auto* p = dynamic_cast<const PeriodicLink*>(l.element.get())) k = p->shift();
@@ -447,7 +448,7 @@ void write_checkpoint(const std::string& path, QuasiStaticSolver& solver, const 
     const std::vector<double> xp = local_values(solver.previous_unknowns());
     const hsize_t bp = std::min(b, hsize_t(m.n_particle_nodes)),
                   ep = std::min(e, hsize_t(m.n_particle_nodes));
-    std::vector<std::int64_t> pi(m.node_particle.begin() + long(bp), m.node_particle.begin() + long(ep));
+    std::vector<std::int64_t> pi(m.local_particle.begin(), m.local_particle.begin() + long(ep - bp));
     const hid_t ng = make_group(f, "nodes");
     write_rows(ng, "particle_index", hsize_t(m.n_particle_nodes), kOneD, bp, ep - bp, pi.data());
     write_rows(ng, "x_committed", nn, 6, b, e - b, xc.data());
@@ -527,9 +528,9 @@ Checkpoint read_checkpoint(const std::string& path, const Model& m, QuasiStaticS
     for (Index n = m.owned_begin(); n < m.owned_end(); ++n) {
       size_t row = size_t(np);  // the control node
       if (n < m.n_particle_nodes) {
-        const auto it = row_of_particle.find(m.node_particle[n]);
+        const auto it = row_of_particle.find(m.particle(n));
         if (it == row_of_particle.end())
-          throw InputError("--restart: particle " + std::to_string(m.node_particle[n]) + " is not in '" +
+          throw InputError("--restart: particle " + std::to_string(m.particle(n)) + " is not in '" +
                            path + "'");
         row = it->second;
       }

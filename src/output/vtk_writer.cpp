@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "elements/particle_link.hpp"
+#include "util/record_exchange.hpp"
 
 namespace linkfem {
 
@@ -52,6 +53,18 @@ void write_pvd(const std::string& path, const std::vector<std::pair<long, std::s
 VtkSeries::VtkSeries(const Model& model, const std::string& output_dir, bool root)
     : model_(model), dir_(output_dir), root_(root) {
   if (root_) std::filesystem::create_directories(std::filesystem::path(dir_) / "vtk");
+  // The particles' positions and radii, gathered once: ranks in order, each
+  // with its own nodes in order, is node order.
+  struct Point {
+    double x[3], r;
+  };
+  std::vector<std::vector<Point>> to_root(1);
+  for (Index n = model.owned_begin(); n < model.owned_particle_end(); ++n)
+    to_root[0].push_back({{model.x(n).x(), model.x(n).y(), model.x(n).z()}, model.radius(n)});
+  for (const Point& p : exchange_records(to_root, model.comm)) {
+    positions_.insert(positions_.end(), p.x, p.x + 3);
+    radii_.push_back(p.r);
+  }
 }
 
 void VtkSeries::write(QuasiStaticSolver& solver, const StepResult& r) {
@@ -70,7 +83,7 @@ void VtkSeries::write(QuasiStaticSolver& solver, const StepResult& r) {
   solver.assembler().for_each_link(u, [&](const LinkState& ls) {
     const auto& pl = ls.link->element->link();
     const Index i = ls.link->element->nodes()[0];
-    const Vec3 xi = model_.node_x[i], br = 2.0 * pl.half_branch();
+    const Vec3 xi = model_.x(i), br = 2.0 * pl.half_branch();
     const double* hc = h.committed(ls.index);
     auto get = [&](const char* n) {
       const int k = slot_of(*ls.link->material, n);
@@ -102,11 +115,10 @@ void VtkSeries::write(QuasiStaticSolver& solver, const StepResult& r) {
     std::snprintf(name, sizeof name, "vtk/links_%06ld.vtu", r.step);
     const std::string lfile = name;
     const size_t np = size_t(model_.n_particle_nodes);
-    std::vector<double> pts(3 * np), disp(6 * np);
+    std::vector<double> disp(6 * np);
     const PetscScalar* a;
     VecGetArrayRead(u0, &a);
     for (size_t n = 0; n < np; ++n) {
-      for (int c = 0; c < 3; ++c) pts[3 * n + c] = model_.node_x[n][c];
       for (int c = 0; c < 6; ++c) disp[6 * n + c] = a[6 * n + c];
     }
     VecRestoreArrayRead(u0, &a);
@@ -115,11 +127,11 @@ void VtkSeries::write(QuasiStaticSolver& solver, const StepResult& r) {
       std::fprintf(f, "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\">\n"
                       "<UnstructuredGrid>\n<Piece NumberOfPoints=\"%zu\" NumberOfCells=\"%zu\">\n", np, np);
       std::fputs("<Points>\n", f);
-      data_array(f, "position", 3, pts, 3, 0, np);
+      data_array(f, "position", 3, positions_, 3, 0, np);
       std::fputs("</Points>\n<PointData Vectors=\"displacement\">\n", f);
       data_array(f, "displacement", 3, disp, 6, 0, np);
       data_array(f, "rotation", 3, disp, 6, 3, np);
-      data_array(f, "radius", 1, model_.node_radius, 1, 0, np);
+      data_array(f, "radius", 1, radii_, 1, 0, np);
       std::fputs("</PointData>\n<Cells>\n<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n", f);
       for (size_t n = 0; n < np; ++n) std::fprintf(f, "%zu\n", n);
       std::fputs("</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n", f);

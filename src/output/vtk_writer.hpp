@@ -17,6 +17,7 @@ namespace linkfem {
 
 class VtkSeries {
  public:
+  /// Collective (gathers the particles' positions to rank 0).
   VtkSeries(const Model& model, const std::string& output_dir, bool root);
   /// Collective: write the state of the solver's last committed step.
   void write(QuasiStaticSolver& solver, const StepResult& r);
@@ -28,6 +29,7 @@ class VtkSeries {
   std::string dir_;
   bool root_;
   std::vector<std::pair<long, std::string>> particles_, links_;
+  std::vector<double> positions_, radii_;  ///< of all particle nodes, rank 0 only
 };
 
 }  // namespace linkfem

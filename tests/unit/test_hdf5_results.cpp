@@ -138,7 +138,7 @@ TEST(Hdf5Results, FileHoldsTheSolverState) {
   }
   // The model: node order, link ids, geometry against the elements.
   const auto pi = read_ints(f, "nodes/particle_index");
-  for (Index n = 0; n < m.n_particle_nodes; ++n) EXPECT_EQ(pi[n], m.node_particle[n]);
+  for (Index n = 0; n < m.n_particle_nodes; ++n) EXPECT_EQ(pi[n], m.particle(n));
   const auto gid = read_ints(f, "links/global_id");
   const auto area = read_doubles(f, "links/area"), len = read_doubles(f, "links/length");
   const auto shift = read_ints(f, "links/shift"), nodes = read_ints(f, "links/nodes");
@@ -147,7 +147,7 @@ TEST(Hdf5Results, FileHoldsTheSolverState) {
     EXPECT_EQ(area[l], m.links[l].element->link().area());
     // Length from the node positions and the image shift (independent of the element).
     const Vec3 k(double(shift[3 * l]), double(shift[3 * l + 1]), double(shift[3 * l + 2]));
-    const Vec3 d = m.node_x[nodes[2 * l + 1]] + k.cwiseProduct(m.cell) - m.node_x[nodes[2 * l]];
+    const Vec3 d = m.x(nodes[2 * l + 1]) + k.cwiseProduct(m.cell) - m.x(nodes[2 * l]);
     EXPECT_NEAR(len[l], d.norm(), 1e-12 * m.cell.maxCoeff());
   }
   long long last = 0;

@@ -93,7 +93,7 @@ TEST(SimpleCubicGears, GearVectorsHaveZeroEnergy) {
     for (int layer = 0; layer < n; ++layer) {
       Eigen::VectorXd v = Eigen::VectorXd::Zero(ndof);
       for (Index node = 0; node < m.n_particle_nodes; ++node) {
-        const Vec3 x = m.node_x[node];
+        const Vec3 x = m.x(node);
         int idx[3];
         for (int d = 0; d < 3; ++d) idx[d] = int(std::floor(x[d] / 2.0));
         if (idx[axis] != layer) continue;

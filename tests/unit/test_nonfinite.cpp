@@ -120,7 +120,8 @@ TEST(NonFinite, DofWords) {
   Model m;
   m.n_particle_nodes = 2;
   m.control_node = 2;
-  m.node_particle = {7, 3};
+  m.node_begin = {0, 3};  // one rank owns both particles and the control node
+  m.local_particle = {7, 3};
   EXPECT_EQ(dof_description(m, 6 + 4, DofMeaning::Displacement), "particle 3, φy");
   EXPECT_EQ(dof_description(m, 2, DofMeaning::Force), "particle 7, force f_z");
   EXPECT_EQ(dof_description(m, 12 + 5, DofMeaning::Displacement), "macroscopic strain ε_xy");
