@@ -150,3 +150,18 @@ linkfem_bad_input(pk_binary "packings/binary.txt:3:1: file does not look like a 
 # std::bad_alloc) instead of reporting that there are no links. Enable when the
 # cell list is bounded by the number of particles.
 linkfem_bad_input(huge_cell "decks/huge_cell.in:7:1: the packing has no load-carrying links")
+
+# ---- under MPI: only rank 0 reads the packing, yet every rank must stop with
+# the same error (and exit status 1) instead of waiting for the others.
+function(linkfem_bad_input_mpi name np expect)
+  add_test(NAME bad_input.mpi${np}.${name}
+           COMMAND ${LINKFEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.py ${MPIEXEC_EXECUTABLE}
+                   ${CMAKE_CURRENT_BINARY_DIR}/out/mpi${np}_${name} "${expect}" --allow-run-as-root --oversubscribe
+                   -n ${np} ${LINKFEM_EXE} decks/${name}.in
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(bad_input.mpi${np}.${name} PROPERTIES LABELS "bad_input;mpi" PROCESSORS ${np} TIMEOUT 60)
+endfunction()
+linkfem_bad_input_mpi(pk_nan 2 "packings/nan.txt:3:1: x is not finite ('nan')")
+linkfem_bad_input_mpi(cell_too_small 3
+  "decks/cell_too_small.in:6:1: interaction range 2*I_R*R = 2.1 (I_R 1.05, largest R 1) is not smaller than the smallest cell side 2")
+linkfem_bad_input_mpi(coincident_particles 2 "decks/coincident_particles.in:6:1: particle coincides with the particle on line 5")
