@@ -64,7 +64,7 @@ CommandLine parse_command_line(int argc, char** argv) {
   return cl;
 }
 
-/// -linkfem_partition metis|contiguous (default metis).
+/// -linkfem_partition metis|ptscotch|contiguous (default metis).
 PartitionMethod partition_method_from_options() {
   char value[64] = "metis";
   PetscBool set = PETSC_FALSE;
@@ -72,7 +72,8 @@ PartitionMethod partition_method_from_options() {
   const std::string v = value;
   if (v == "metis") return PartitionMethod::Metis;
   if (v == "contiguous") return PartitionMethod::Contiguous;
-  throw InputError("-linkfem_partition expects 'metis' or 'contiguous', got '" + v + "'");
+  if (v == "ptscotch") return PartitionMethod::PTScotch;
+  throw InputError("-linkfem_partition expects 'metis', 'ptscotch' or 'contiguous', got '" + v + "'");
 }
 
 int run(int argc, char** argv, bool root) {

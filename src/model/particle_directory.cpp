@@ -2,6 +2,7 @@
 
 #include <petscis.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace linkfem {
@@ -19,6 +20,9 @@ ParticleDirectory::ParticleDirectory(MPI_Comm comm, Index n_particles, const std
   n_ = hi - lo;
   const PetscInt* ranges = nullptr;
   LF_PETSC(PetscLayoutGetRanges(layout, &ranges));
+  int size = 1;
+  MPI_Comm_size(comm, &size);
+  ranges_.assign(ranges, ranges + size + 1);
   PetscSFNode* remote = nullptr;
   LF_PETSC(PetscMalloc1(local_ids.size(), &remote));
   for (size_t k = 0; k < local_ids.size(); ++k) {
@@ -32,6 +36,10 @@ ParticleDirectory::ParticleDirectory(MPI_Comm comm, Index n_particles, const std
   LF_PETSC(PetscSFSetGraph(sf_, PetscInt(n_), PetscInt(local_ids.size()), nullptr, PETSC_OWN_POINTER, remote,
                            PETSC_OWN_POINTER));
   LF_PETSC(PetscSFSetUp(sf_));
+}
+
+int ParticleDirectory::owner_of(Index id) const {
+  return int(std::upper_bound(ranges_.begin(), ranges_.end(), id) - ranges_.begin()) - 1;
 }
 
 std::vector<PetscInt> ParticleDirectory::sum_to_entries(const std::vector<PetscInt>& per_copy) const {

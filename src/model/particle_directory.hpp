@@ -24,6 +24,8 @@ class ParticleDirectory {
 
   Index first_entry() const { return first_; }  ///< input index of this rank's first entry
   Index n_entries() const { return n_; }        ///< entries held here
+  /// The rank that holds the entry of input particle `id`.
+  int owner_of(Index id) const;
 
   /// Collective: per entry, the sum of the values of all its copies (one value per local copy).
   std::vector<PetscInt> sum_to_entries(const std::vector<PetscInt>& per_copy) const;
@@ -33,6 +35,7 @@ class ParticleDirectory {
  private:
   PetscStarForest sf_;
   Index first_ = 0, n_ = 0, n_copies_ = 0;
+  std::vector<Index> ranges_;  ///< rank r holds entries [ranges_[r], ranges_[r+1])
 };
 
 }  // namespace linkfem

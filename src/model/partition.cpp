@@ -1,10 +1,13 @@
 #include "model/partition.hpp"
 
 #include <metis.h>
+#include <petscmat.h>
 
 #include <algorithm>
 #include <stdexcept>
 #include <string>
+
+#include "fem/petsc_handles.hpp"
 
 namespace linkfem {
 
@@ -43,6 +46,36 @@ std::vector<int> partition_graph(Index n, const std::vector<std::pair<Index, Ind
                                      nullptr, nullptr, options, &objval, p.data());
   if (rc != METIS_OK) throw std::runtime_error("METIS_PartGraphKway failed (code " + std::to_string(rc) + ")");
   for (Index a = 0; a < n; ++a) part[a] = static_cast<int>(p[a]);
+  return part;
+}
+
+std::vector<int> partition_graph_distributed(const DistributedGraph& g, int nparts, MPI_Comm comm) {
+  const Index n = Index(g.xadj.size()) - 1;
+  std::vector<int> part(size_t(n), 0);
+  if (nparts <= 1) return part;
+  // MatCreateMPIAdj takes the arrays over (PetscMalloc'd).
+  PetscInt *ia = nullptr, *ja = nullptr, *w = nullptr;
+  LF_PETSC(PetscMalloc1(n + 1, &ia));
+  LF_PETSC(PetscMalloc1(g.adjncy.size(), &ja));
+  LF_PETSC(PetscMalloc1(g.adjncy.size(), &w));
+  for (Index k = 0; k <= n; ++k) ia[k] = PetscInt(g.xadj[k]);
+  for (size_t q = 0; q < g.adjncy.size(); ++q) ja[q] = PetscInt(g.adjncy[q]), w[q] = PetscInt(g.weights[q]);
+  PetscMat adj;
+  LF_PETSC(MatCreateMPIAdj(comm, PetscInt(n), PetscInt(g.n_global), ia, ja, w, adj.out()));
+  MatPartitioning mp;
+  LF_PETSC(MatPartitioningCreate(comm, &mp));
+  LF_PETSC(MatPartitioningSetAdjacency(mp, adj));
+  LF_PETSC(MatPartitioningSetNParts(mp, nparts));
+  LF_PETSC(MatPartitioningSetType(mp, MATPARTITIONINGPTSCOTCH));
+  LF_PETSC(MatPartitioningSetFromOptions(mp));
+  IS is;
+  LF_PETSC(MatPartitioningApply(mp, &is));
+  const PetscInt* p = nullptr;
+  LF_PETSC(ISGetIndices(is, &p));
+  for (Index k = 0; k < n; ++k) part[k] = int(p[k]);
+  LF_PETSC(ISRestoreIndices(is, &p));
+  LF_PETSC(ISDestroy(&is));
+  LF_PETSC(MatPartitioningDestroy(&mp));
   return part;
 }
 

@@ -1,6 +1,9 @@
 #pragma once
 /// Partitioning of the particle graph over ranks (particles = vertices, links =
-/// edges weighted by the number of links between the pair) with METIS k-way.
+/// edges weighted by the number of links between the pair): METIS k-way on one
+/// rank, or PT-Scotch through PETSc's MatPartitioning on the distributed graph.
+#include <mpi.h>
+
 #include <utility>
 #include <vector>
 
@@ -8,11 +11,27 @@
 
 namespace linkfem {
 
-enum class PartitionMethod { Metis, Contiguous };
+enum class PartitionMethod { Metis, Contiguous, PTScotch };
 
 /// Part (0..nparts-1) of each of n vertices. Deterministic (fixed METIS seed), so
 /// every rank computing it from the same graph gets the same answer.
 std::vector<int> partition_graph(Index n, const std::vector<std::pair<Index, Index>>& edges, int nparts,
                                  PartitionMethod method);
+
+/// A graph whose vertices are spread over the ranks in contiguous blocks, in
+/// compressed rows: this rank's vertices are global [first, first + n), the
+/// neighbours of its k-th vertex are adjncy[xadj[k] .. xadj[k+1]) (global ids,
+/// no self loops) with weights.
+struct DistributedGraph {
+  Index n_global = 0;
+  std::vector<Index> xadj{0};
+  std::vector<Index> adjncy;
+  std::vector<int> weights;
+};
+
+/// Collective over comm: the part (0..nparts-1) of each of this rank's
+/// vertices, from PETSc's MatPartitioning with PT-Scotch (no rank holds the
+/// whole graph). `-mat_partitioning_type` may choose another partitioner.
+std::vector<int> partition_graph_distributed(const DistributedGraph& g, int nparts, MPI_Comm comm);
 
 }  // namespace linkfem

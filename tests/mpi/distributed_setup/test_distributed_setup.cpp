@@ -65,18 +65,18 @@ std::vector<T> all_gather(const std::vector<T>& mine, MPI_Comm comm) {
   return exchange_records(to, comm);
 }
 
-Model build_from_rank0(Packing p, double ratio) {
+Model build_from_rank0(Packing p, double ratio, PartitionMethod method = PartitionMethod::Metis) {
   if (rank_of(PETSC_COMM_WORLD) != 0) p.x.clear(), p.r.clear(), p.cell = Vec3::Zero();
-  return build_model(test::make_input(p, ratio, 1.0, 0.25), PETSC_COMM_WORLD);
+  return build_model(test::make_input(p, ratio, 1.0, 0.25), PETSC_COMM_WORLD, method);
 }
 
-class DistributedSetup : public ::testing::TestWithParam<double> {};
+class DistributedSetup : public ::testing::TestWithParam<std::tuple<double, PartitionMethod>> {};
 
 TEST_P(DistributedSetup, SameLinksNodesAndRattlersAsTheSerialReference) {
-  const double ratio = GetParam();
+  const auto [ratio, method] = GetParam();
   const Packing p = read_packing(kPacking);
   const Reference ref = reference(p, ratio);
-  const Model m = build_from_rank0(p, ratio);
+  const Model m = build_from_rank0(p, ratio, method);
   const int P = size_of(m.comm);
 
   // Counts.
@@ -145,6 +145,10 @@ TEST_P(DistributedSetup, SameLinksNodesAndRattlersAsTheSerialReference) {
   EXPECT_EQ(m.pinned_x, p.x[nodes[0].particle]);
   EXPECT_EQ(m.first_radius, p.r[nodes[0].particle]);
 
+  // A balanced partition (both partitioners aim at ±3 %).
+  for (int r = 0; r < P; ++r)
+    EXPECT_LE(double(m.node_begin[r + 1] - m.node_begin[r]), 1.1 * double(m.n_particle_nodes) / P + 2) << "rank " << r;
+
   // Nothing of the size of the model on a rank: its nodes and its ghosts only.
   const Index n_own = m.owned_particle_end() - m.owned_begin();
   EXPECT_EQ(Index(m.local_x.size()), n_own + Index(m.ghost_nodes.size()));
@@ -153,9 +157,11 @@ TEST_P(DistributedSetup, SameLinksNodesAndRattlersAsTheSerialReference) {
   }
 }
 
-// 1.0: a loose link set with many rattlers (removal takes several rounds);
-// 1.05: the study's; 1.3: dense, halo wider than a slab on 4 ranks.
-INSTANTIATE_TEST_SUITE_P(Ratios, DistributedSetup, ::testing::Values(1.0, 1.05, 1.3));
+// 1.0: a loose link set with many rattlers; 1.05: the study's; 1.3: dense,
+// halo wider than a slab on 4 ranks. METIS on rank 0, PT-Scotch distributed.
+INSTANTIATE_TEST_SUITE_P(Ratios, DistributedSetup,
+                         ::testing::Combine(::testing::Values(1.0, 1.05, 1.3),
+                                            ::testing::Values(PartitionMethod::Metis, PartitionMethod::PTScotch)));
 
 TEST(DistributedSetupRattlers, ChainAcrossAllSlabsIsPeeledRoundByRound) {
   // Cell 20³, R = 1, touching spheres (L = 2 ≤ 1.001·2R):

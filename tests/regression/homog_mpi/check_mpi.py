@@ -1,7 +1,8 @@
 """Run a homogenization deck serially and on several ranks; D_e must agree.
 
 usage: check_mpi.py LINKFEM DECK OUTDIR NPS MPIEXEC [MPIEXEC ARGS...]
-NPS is a comma-separated list of rank counts, e.g. "2,3".
+NPS is a comma-separated list of rank counts, e.g. "2,3"; "3:ptscotch" runs on
+3 ranks with `-linkfem_partition ptscotch` (the distributed partitioner).
 The serial run is the reference; each parallel D_e must match it to a
 relative 1e-10 (Frobenius norm): the same linear systems are solved by the
 same direct factorisation, only distributed, so only rounding may differ.
@@ -37,13 +38,16 @@ def main():
     ref = load(serial_dir)
     D1 = np.array(ref["D"])
     ok = True
-    for np_ in [int(s) for s in nps.split(",")]:
-        d = os.path.join(outdir, f"np{np_}")
-        run(mpiexec + ["-n", str(np_), exe, deck, "-o", d])
+    for item in nps.split(","):
+        np_, _, partitioner = item.partition(":")
+        np_ = int(np_)
+        extra = ["-linkfem_partition", partitioner] if partitioner else []
+        d = os.path.join(outdir, f"np{np_}{'_' + partitioner if partitioner else ''}")
+        run(mpiexec + ["-n", str(np_), exe, deck, "-o", d] + extra)
         res = load(d)
         Dn = np.array(res["D"])
         err = np.linalg.norm(Dn - D1) / np.linalg.norm(D1)
-        print(f"np {np_}: relative difference of D_e to serial {err:.3e} (tolerance {TOL:g})")
+        print(f"np {item}: relative difference of D_e to serial {err:.3e} (tolerance {TOL:g})")
         for key in ("n_particles", "n_links", "n_rattlers", "zero_energy_modes"):
             if res[key] != ref[key]:
                 print(f"FAIL: {key} {res[key]} on {np_} ranks, {ref[key]} serially")
