@@ -1,5 +1,5 @@
-"""mpirun -np 2 reproduces the serial stress-strain curve of uniaxial tension
-(N = 100 cell, through the peak into the dissipation-controlled softening):
+"""mpirun -np 2, 3 and 4 reproduce the serial stress-strain curve of uniaxial
+tension (N = 100 cell, through the peak into the dissipation-controlled softening):
 same steps, E_load and S_load equal to 1e-6 of the peak (solver tolerances;
 the partitioned sums differ only in rounding). And on the N = 400 cell, whose
 default solver is the field split (GAMG on the particles, LU on the frame
@@ -25,16 +25,18 @@ Load uniaxial direction 1 0 0 strain 1e-3 steps 50
 Output dir "{out}/np1"
 """)
 run([exe, deck, "-o", os.path.join(out, "np1")])
-run(mpiexec + ["-n", "2", exe, deck, "-o", os.path.join(out, "np2")])
 a = read_steps(os.path.join(out, "np1", "steps.csv"))
-b = read_steps(os.path.join(out, "np2", "steps.csv"))
-n = min(len(a["step"]), len(b["step"]))
-ok = check("same number of steps", len(a["step"]) == len(b["step"]), f"{len(a['step'])} vs {len(b['step'])}")
 peak = np.abs(a["S_load"]).max()
-de = np.abs(a["E_load"][:n] - b["E_load"][:n]).max() / np.abs(a["E_load"]).max()
-ds = np.abs(a["S_load"][:n] - b["S_load"][:n]).max() / peak
-ok &= check("same curve", de <= 1e-6 and ds <= 1e-6, f"max dE/E_max = {de:.1e}, dS/peak = {ds:.1e}")
-ok &= check("past the peak", a["S_load"][-1] < 0.71 * peak, f"end {a['S_load'][-1]:.3e}, peak {peak:.3e}")
+ok = check("past the peak", a["S_load"][-1] < 0.71 * peak, f"end {a['S_load'][-1]:.3e}, peak {peak:.3e}")
+for ranks in (2, 3, 4):
+    run(mpiexec + ["-n", str(ranks), exe, deck, "-o", os.path.join(out, f"np{ranks}")])
+    b = read_steps(os.path.join(out, f"np{ranks}", "steps.csv"))
+    n = min(len(a["step"]), len(b["step"]))
+    ok &= check(f"{ranks} ranks: same number of steps", len(a["step"]) == len(b["step"]),
+                f"{len(a['step'])} vs {len(b['step'])}")
+    de = np.abs(a["E_load"][:n] - b["E_load"][:n]).max() / np.abs(a["E_load"]).max()
+    ds = np.abs(a["S_load"][:n] - b["S_load"][:n]).max() / peak
+    ok &= check(f"{ranks} ranks: same curve", de <= 1e-6 and ds <= 1e-6, f"max dE/E_max = {de:.1e}, dS/peak = {ds:.1e}")
 
 deck = os.path.join(out, "split.in")
 write_deck(deck, f"""Analysis quasistatic vtk_every 0 checkpoint_every 0
