@@ -23,7 +23,7 @@ pack="$here/data/pack_n${N}_s1.txt"
 deck=$(mktemp --suffix=.in)
 printf 'Analysis homogenization\nPacking file "%s"\nLinks ratio %s material 1\nMaterial 1 LinkElastic kn 1 ks 0.25\n' \
   "$pack" "$RATIO" > "$deck"
-echo "n,ratio,ranks,repeat,wall_s,read_s,model_setup_s,assembly_s,solver_setup_s,solve_s,output_s,iterations,solver,peak_rss_max_rank_mb,peak_rss_sum_mb,E_avg" | tee "$out"
+echo "n,ratio,ranks,repeat,wall_s,read_s,model_setup_s,assembly_s,solver_setup_s,solve_s,output_s,iterations,solver,peak_rss_max_rank_mb,peak_rss_sum_mb,setup_peak_rss_max_rank_mb,setup_peak_rss_sum_mb,E_avg" | tee "$out"
 for rep in $(seq 1 "$REPEATS"); do
   for p in $PS; do
     dir=$(mktemp -d)
@@ -37,7 +37,8 @@ n, ir, p, rep, t0, t1 = sys.argv[2:8]
 g = lambda k: round(t.get(k, 0), 3)
 print(",".join(str(x) for x in [n, ir, p, rep, round(float(t1) - float(t0), 2), g("read_input"), g("model_setup"),
       g("assembly"), g("solver_setup"), g("solve"), g("output"), max(j["iterations"]), '"' + j["solver"] + '"',
-      round(m["peak_rss_max_rank"], 1), round(m["peak_rss_sum"], 1), round(j["E_avg"], 8)]))
+      round(m["peak_rss_max_rank"], 1), round(m["peak_rss_sum"], 1), round(m.get("setup_peak_rss_max_rank", 0), 1),
+      round(m.get("setup_peak_rss_sum", 0), 1), round(j["E_avg"], 8)]))
 PY
     rm -rf "$dir"
   done

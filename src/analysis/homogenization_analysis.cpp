@@ -25,6 +25,7 @@ class HomogenizationRunner : public AnalysisRunner {
     for (const auto& [k, v] : ctx.timings) res.timings[k] = v;
     const PeakMemory mem = peak_memory(ctx.model.comm);
     res.memory = {{"peak_rss_max_rank", mem.max_rank_mb}, {"peak_rss_sum", mem.sum_mb}, {"ranks", mem.ranks}};
+    for (const auto& [k, v] : ctx.memory) res.memory[k] = v;
     const double t0 = MPI_Wtime();
     if (ctx.root) {
       const std::string path = (std::filesystem::path(ctx.output_dir) / "homogenization.json").string();

@@ -16,6 +16,7 @@
 #include "registry/analysis_registry.hpp"
 #include "registry/plugin_loader.hpp"
 #include "util/collective_error.hpp"
+#include "util/memory_usage.hpp"
 
 namespace linkfem {
 
@@ -111,6 +112,9 @@ int run(int argc, char** argv, bool root) {
   RunContext ctx{model, input, cl.output_dir.empty() ? input.output_dir : cl.output_dir, root, {}};
   ctx.timings["read_input"] = t_read - t_start;
   ctx.timings["model_setup"] = t_model - t_read;
+  const PeakMemory setup_memory = peak_memory(PETSC_COMM_WORLD);
+  ctx.memory["setup_peak_rss_max_rank"] = setup_memory.max_rank_mb;
+  ctx.memory["setup_peak_rss_sum"] = setup_memory.sum_mb;
   if (root) {
     std::error_code ec;
     std::filesystem::create_directories(ctx.output_dir, ec);

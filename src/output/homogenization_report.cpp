@@ -116,6 +116,11 @@ std::string homogenization_summary(const Model& m, const ModelInput& in, const H
                   r.memory.at("peak_rss_max_rank"), r.memory.at("peak_rss_sum"), r.memory.at("ranks"));
     o << buf;
   }
+  if (r.memory.count("setup_peak_rss_max_rank")) {
+    std::snprintf(buf, sizeof buf, "  after set-up   %.1f MiB on the largest rank, %.1f MiB on all\n",
+                  r.memory.at("setup_peak_rss_max_rank"), r.memory.at("setup_peak_rss_sum"));
+    o << buf;
+  }
   return o.str();
 }
 

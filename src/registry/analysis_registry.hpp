@@ -25,6 +25,7 @@ struct RunContext {
   std::string output_dir;   ///< created, writable
   bool root = true;         ///< this rank prints and writes shared files
   std::map<std::string, double> timings;  ///< set-up phases already measured (seconds)
+  std::map<std::string, double> memory;   ///< peak memory at the end of the set-up (MiB)
 };
 
 class AnalysisRunner {
