@@ -19,6 +19,7 @@
 #include "output/steps_csv.hpp"
 #include "output/vtk_writer.hpp"
 #include "registry/analysis_registry.hpp"
+#include "util/collective_error.hpp"
 
 namespace linkfem {
 
@@ -171,7 +172,9 @@ class QuasiStaticRunner : public AnalysisRunner {
     const std::string restart = string_option("-linkfem_restart");
     long resume_step = 0;
     if (!restart.empty()) {
-      const Checkpoint c = read_checkpoint(restart, ctx.model, solver);
+      // A particle or link the checkpoint lacks is seen by its owner only.
+      Checkpoint c;
+      agree_on_input_errors(ctx.model.comm, [&] { c = read_checkpoint(restart, ctx.model, solver); });
       if (ctx.root && c.deck_text != ctx.input.deck_text)
         std::fprintf(stderr, "linkfem: warning: the deck differs from the one that wrote %s\n", restart.c_str());
       resume_step = c.progress.step;
