@@ -171,6 +171,7 @@ class QuasiStaticRunner : public AnalysisRunner {
     // step, read before this run writes its own checkpoint.
     const std::string restart = string_option("-linkfem_restart");
     long resume_step = 0;
+    std::string restart_rows;
     if (!restart.empty()) {
       // A particle or link the checkpoint lacks is seen by its owner only.
       Checkpoint c;
@@ -178,6 +179,7 @@ class QuasiStaticRunner : public AnalysisRunner {
       if (ctx.root && c.deck_text != ctx.input.deck_text)
         std::fprintf(stderr, "linkfem: warning: the deck differs from the one that wrote %s\n", restart.c_str());
       resume_step = c.progress.step;
+      restart_rows = c.own_rows_only ? " (each rank read its own rows)" : " (the writer's partition differs: every rank read all rows)";
       solver.restore(c.progress, c.xc, c.xp, c.history);
     }
     PetscInt stop_after = 0;
@@ -197,7 +199,8 @@ class QuasiStaticRunner : public AnalysisRunner {
     if (ctx.root) {
       std::printf("quasistatic: %ld particles, %ld links, %zu load segment(s), %s\n", long(ctx.model.stats.n_particles),
                   long(ctx.model.stats.n_links), segments_.size(), solver.solver_description().c_str());
-      if (resume_step > 0) std::printf("restart: continuing after step %ld of %s\n", resume_step, restart.c_str());
+      if (resume_step > 0)
+        std::printf("restart: continuing after step %ld of %s%s\n", resume_step, restart.c_str(), restart_rows.c_str());
       std::printf("%6s %3s %14s %14s %4s %4s %8s %3s %s\n", "step", "seg", "E_load", "S_load", "its", "kits",
                   "damaged", "cut", "ctl");
       std::fflush(stdout);

@@ -107,6 +107,45 @@ std::vector<T> read_all(hid_t loc, const char* name, hsize_t* rows = nullptr, hs
   return v;
 }
 
+/// Rows and columns of a dataset (columns 1 for a 1-D one).
+void dataset_shape(hid_t loc, const char* name, hsize_t* rows, hsize_t* cols = nullptr) {
+  const hid_t dset = H5Dopen2(loc, name, H5P_DEFAULT);
+  if (dset < 0) throw std::runtime_error(std::string("HDF5: no dataset ") + name);
+  const hid_t space = H5Dget_space(dset);
+  hsize_t dims[2] = {0, 1};
+  H5Sget_simple_extent_dims(space, dims, nullptr);
+  H5Sclose(space);
+  H5Dclose(dset);
+  *rows = dims[0];
+  if (cols) *cols = dims[1];
+}
+
+/// Rows [first, first + n) of a 1-D or 2-D dataset (independent read).
+template <class T>
+std::vector<T> read_rows(hid_t loc, const char* name, hsize_t first, hsize_t n) {
+  const hid_t dset = H5Dopen2(loc, name, H5P_DEFAULT);
+  if (dset < 0) throw std::runtime_error(std::string("HDF5: no dataset ") + name);
+  const hid_t space = H5Dget_space(dset);
+  const int rank = H5Sget_simple_extent_ndims(space);
+  hsize_t dims[2] = {0, 1};
+  H5Sget_simple_extent_dims(space, dims, nullptr);
+  if (first + n > dims[0]) {
+    H5Sclose(space);
+    H5Dclose(dset);
+    throw std::runtime_error(std::string("HDF5: ") + name + " has fewer rows than expected");
+  }
+  std::vector<T> v(n * dims[1]);
+  const hsize_t start[2] = {first, 0}, count[2] = {n, dims[1]};
+  H5Sselect_hyperslab(space, H5S_SELECT_SET, start, nullptr, count, nullptr);
+  const hid_t mem = H5Screate_simple(rank, count, nullptr);
+  const herr_t e = v.empty() ? 0 : H5Dread(dset, h5type<T>(), mem, space, H5P_DEFAULT, v.data());
+  H5Sclose(mem);
+  H5Sclose(space);
+  H5Dclose(dset);
+  if (e < 0) throw std::runtime_error(std::string("HDF5: reading ") + name + " failed");
+  return v;
+}
+
 template <class T>
 void write_attr(hid_t loc, const char* name, const T* v, hsize_t n) {
   if (H5Aexists(loc, name) > 0) H5Adelete(loc, name);
@@ -510,21 +549,44 @@ Checkpoint read_checkpoint(const std::string& path, const Model& m, QuasiStaticS
     H5Gclose(pg);
 
     hsize_t np = 0, nn = 0, nl = 0, cols = 0;
-    const auto pi = read_all<std::int64_t>(f, "nodes/particle_index", &np);
-    const auto xc = read_all<double>(f, "nodes/x_committed", &nn);
-    const auto xp = read_all<double>(f, "nodes/x_previous");
-    const auto gid = read_all<std::int64_t>(f, "links/global_id", &nl);
-    const auto hist = read_all<double>(f, "links/history", nullptr, &cols);
+    dataset_shape(f, "nodes/particle_index", &np);
+    dataset_shape(f, "nodes/x_committed", &nn);
+    dataset_shape(f, "links/history", &nl, &cols);
     hsize_t total = 0;
-    link_offset(m, &total);
+    const hsize_t off = link_offset(m, &total);
     if (np != hsize_t(m.n_particle_nodes) || nn != np + 1 || nl != total)
       throw InputError("--restart: '" + path + "' holds a model of " + std::to_string(np) +
                        " particles and " + std::to_string(nl) + " links; this deck gives " +
                        std::to_string(m.n_particle_nodes) + " particles and " + std::to_string(total) +
                        " links");
+    // Written by a run with the same partition (the same deck on as many
+    // ranks), this rank's rows are its own block: read only those. Otherwise
+    // every rank reads the whole checkpoint and picks its particles and links.
+    const hsize_t b = hsize_t(m.owned_begin()), e = hsize_t(m.owned_end()), ep = std::min(e, np);
+    std::vector<std::int64_t> pi = read_rows<std::int64_t>(f, "nodes/particle_index", b, ep - b);
+    std::vector<std::int64_t> gid = read_rows<std::int64_t>(f, "links/global_id", off, m.links.size());
+    int same = 1;
+    for (hsize_t n = b; n < ep && same; ++n) same = pi[n - b] == m.particle(Index(n));
+    for (size_t l = 0; l < m.links.size() && same; ++l) same = gid[l] == m.links[l].global_id;
+    MPI_Allreduce(MPI_IN_PLACE, &same, 1, MPI_INT, MPI_MIN, m.comm);
+    hsize_t node_row0 = b, link_row0 = off;
+    std::vector<double> xc, xp, hist;
+    c.own_rows_only = same;
+    if (same) {
+      xc = read_rows<double>(f, "nodes/x_committed", b, e - b);
+      xp = read_rows<double>(f, "nodes/x_previous", b, e - b);
+      hist = read_rows<double>(f, "links/history", off, m.links.size());
+    } else {
+      node_row0 = link_row0 = 0;
+      pi = read_all<std::int64_t>(f, "nodes/particle_index");
+      gid = read_all<std::int64_t>(f, "links/global_id");
+      xc = read_all<double>(f, "nodes/x_committed");
+      xp = read_all<double>(f, "nodes/x_previous");
+      hist = read_all<double>(f, "links/history");
+    }
     std::unordered_map<std::int64_t, size_t> row_of_particle, row_of_link;
-    for (size_t i = 0; i < pi.size(); ++i) row_of_particle[pi[i]] = i;
-    for (size_t i = 0; i < gid.size(); ++i) row_of_link[gid[i]] = i;
+    for (size_t i = 0; i < pi.size(); ++i) row_of_particle[pi[i]] = node_row0 + i;
+    for (size_t i = 0; i < gid.size(); ++i) row_of_link[gid[i]] = link_row0 + i;
     for (Index n = m.owned_begin(); n < m.owned_end(); ++n) {
       size_t row = size_t(np);  // the control node
       if (n < m.n_particle_nodes) {
@@ -534,6 +596,7 @@ Checkpoint read_checkpoint(const std::string& path, const Model& m, QuasiStaticS
                            path + "'");
         row = it->second;
       }
+      row -= node_row0;
       c.xc.insert(c.xc.end(), xc.begin() + long(6 * row), xc.begin() + long(6 * row + 6));
       c.xp.insert(c.xp.end(), xp.begin() + long(6 * row), xp.begin() + long(6 * row + 6));
     }
@@ -542,7 +605,7 @@ Checkpoint read_checkpoint(const std::string& path, const Model& m, QuasiStaticS
       if (it == row_of_link.end() || solver.history().size(l) > cols)
         throw InputError("--restart: link " + std::to_string(m.links[l].global_id) + " does not match '" +
                          path + "'");
-      const double* h = hist.data() + it->second * cols;
+      const double* h = hist.data() + (it->second - link_row0) * cols;
       c.history.insert(c.history.end(), h, h + solver.history().size(l));
     }
   } catch (...) {

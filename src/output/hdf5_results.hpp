@@ -49,6 +49,7 @@ struct Checkpoint {
   std::vector<double> xc, xp;   ///< this rank's rows of the unknowns (6 per owned node)
   std::vector<double> history;  ///< committed history of this rank's links
   std::string deck_text;        ///< of the run that wrote it
+  bool own_rows_only = false;   ///< same partition as the writer: each rank read only its rows
 };
 
 /// Collective: read a checkpoint written by write_checkpoint for `model` (nodes

@@ -8,7 +8,8 @@ into the first damage (before the peak, 10 steps):
      to 1e-9 of each array's largest value (the partitioned sums differ only
      in rounding, the Newton tolerance is 1e-10 of the force scale);
   2. a checkpoint written by 2 ranks (stopped after step 5) restarted on 1
-     rank, and one written by 1 rank restarted on 2: steps.csv rows equal the
+     rank, one written by 1 rank restarted on 2, and one written and restarted
+     on 2 (each rank reads only its own rows): steps.csv rows equal the
      serial run's to 1e-8 of the column's scale (strains: the largest |E|,
      stresses: the largest |S|, as the free stresses are zero to the solver
      tolerance).
@@ -34,7 +35,7 @@ Material 1 LinkDamagePlastic kn 1 ks 0.25 eps0 1e-4 epsf 5e-4 c0 1e-2
 Load uniaxial direction 1 0 0 strain 3e-4 steps 10
 Output dir "{out}/np1"
 """)
-for d in ("np1", "np2", "r21", "r12"):
+for d in ("np1", "np2", "r21", "r12", "r22"):
     shutil.rmtree(os.path.join(out, d), ignore_errors=True)
 run([exe, deck, "-o", os.path.join(out, "np1")])
 run(mpiexec + ["-n", "2", exe, deck, "-o", os.path.join(out, "np2")])
@@ -81,10 +82,15 @@ scale = np.maximum(np.abs(ref).max(axis=0), 1e-300)
 for group in ("E_", "S_"):
     g = [i for i, c in enumerate(cols) if c.startswith(group)]
     scale[g] = scale[g].max()
-for name, first, second in (("r21", mpiexec + ["-n", "2"], []), ("r12", [], mpiexec + ["-n", "2"])):
+# r22: the same partition, where each rank reads only its own rows of the checkpoint.
+for name, first, second in (("r21", mpiexec + ["-n", "2"], []), ("r12", [], mpiexec + ["-n", "2"]),
+                            ("r22", mpiexec + ["-n", "2"], mpiexec + ["-n", "2"])):
     d = os.path.join(out, name)
     run(first + [exe, deck, "-o", d, "-linkfem_stop_after_step", "5"])
-    run(second + [exe, deck, "-o", d, "--restart", os.path.join(d, "checkpoint.h5")])
+    log = run(second + [exe, deck, "-o", d, "--restart", os.path.join(d, "checkpoint.h5")])
+    own = "(each rank read its own rows)" in log
+    ok &= check(f"restart {name[1]} -> {name[2]}: " + ("own rows only" if name == "r22" else "all rows"),
+                own == (name == "r22"), "")
     got = np.array(rows(os.path.join(d, "steps.csv")))
     err = np.abs(got - ref).max(axis=0) / scale if got.shape == ref.shape else [float("inf")]
     ok &= check(f"restart {name[1]} ranks -> {name[2]} rank(s)", max(err) < 1e-8, f"max rel diff {max(err):.1e}")
