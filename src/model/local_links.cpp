@@ -4,6 +4,7 @@
 
 #include "model/build_model.hpp"
 #include "util/error.hpp"
+#include "util/rank_prefix.hpp"
 
 namespace linkfem {
 
@@ -47,16 +48,13 @@ std::vector<Index> global_link_ids(const ParticleDirectory& dir, Index n_copies,
     if (alive[e]) ++count[links[e].edge.i];
   // Per directory entry: its links' count, then the number of links before it.
   std::vector<PetscInt> first = dir.sum_to_entries(count);
-  long here = 0, before = 0;
+  long here = 0;
   for (PetscInt& c : first) {
     const PetscInt k = c;
     c = PetscInt(here);
     here += k;
   }
-  int rank = 0;
-  MPI_Comm_rank(comm, &rank);
-  MPI_Exscan(&here, &before, 1, MPI_LONG, MPI_SUM, comm);
-  if (rank == 0) before = 0;  // MPI_Exscan leaves rank 0's result undefined
+  const long before = sum_over_lower_ranks(here, comm);
   for (PetscInt& c : first) c += PetscInt(before);
   std::vector<PetscInt> next = dir.entries_to_copies(first);
   for (size_t e = 0; e < links.size(); ++e)  // a rank's links of one first end are consecutive, in order

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdint>
 
+#include "util/rank_prefix.hpp"
 #include "util/record_exchange.hpp"
 
 namespace linkfem {
@@ -72,15 +73,13 @@ std::vector<PetscInt> number_nodes_on_root(const ParticleDirectory& dir, const S
 std::vector<PetscInt> number_nodes_distributed(const ParticleDirectory& dir, const SlabParticles& s,
                                                const DistributedRattlers& rat, const std::vector<FoundLink>& links,
                                                MPI_Comm comm, std::vector<Index>& node_begin) {
-  int rank = 0, size = 1;
-  MPI_Comm_rank(comm, &rank);
+  int size = 1;
   MPI_Comm_size(comm, &size);
   // Compact numbers of the kept particles, told to every copy.
-  long n_kept = 0, first = 0, n_total = 0;
+  long n_kept = 0, n_total = 0;
   for (PetscInt a : rat.entry_active) n_kept += a ? 1 : 0;
-  MPI_Exscan(&n_kept, &first, 1, MPI_LONG, MPI_SUM, comm);
+  const long first = sum_over_lower_ranks(n_kept, comm);
   MPI_Allreduce(&n_kept, &n_total, 1, MPI_LONG, MPI_SUM, comm);
-  if (rank == 0) first = 0;  // MPI_Exscan leaves rank 0's result undefined
   std::vector<PetscInt> entry_compact(rat.entry_active.size(), -1);
   {
     long next = first;
@@ -121,10 +120,9 @@ std::vector<PetscInt> number_nodes_distributed(const ParticleDirectory& dir, con
   for (long k = 0; k < n_kept; ++k) g.xadj[k + 1] += g.xadj[k];
   const std::vector<int> part = partition_graph_distributed(g, size, comm);
   // Node numbers: part by part, input order within a part.
-  std::vector<long> in_part(size, 0), before(size, 0), total(size, 0);
+  std::vector<long> in_part(size, 0), total(size, 0);
   for (int q : part) ++in_part[q];
-  MPI_Exscan(in_part.data(), before.data(), size, MPI_LONG, MPI_SUM, comm);
-  if (rank == 0) std::fill(before.begin(), before.end(), 0);
+  std::vector<long> before = sum_over_lower_ranks(in_part, comm);
   MPI_Allreduce(in_part.data(), total.data(), size, MPI_LONG, MPI_SUM, comm);
   node_begin.assign(size + 1, 0);
   for (int r = 0; r < size; ++r) node_begin[r + 1] = node_begin[r] + total[r];

@@ -12,6 +12,7 @@
 #include "elements/particle_link.hpp"
 #include "elements/periodic_link.hpp"
 #include "util/error.hpp"
+#include "util/rank_prefix.hpp"
 
 namespace linkfem {
 
@@ -214,9 +215,8 @@ hsize_t history_columns(const Model& m) {
 
 /// This rank's first row among all links (links are stored in rank order).
 hsize_t link_offset(const Model& m, hsize_t* total) {
-  long n = long(m.links.size()), off = 0, tot = 0;
-  MPI_Exscan(&n, &off, 1, MPI_LONG, MPI_SUM, m.comm);
-  if (m.rank() == 0) off = 0;
+  long n = long(m.links.size()), tot = 0;
+  const long off = sum_over_lower_ranks(n, m.comm);
   MPI_Allreduce(&n, &tot, 1, MPI_LONG, MPI_SUM, m.comm);
   *total = hsize_t(tot);
   return hsize_t(off);
