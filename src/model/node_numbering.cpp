@@ -22,21 +22,16 @@ std::vector<PetscInt> number_nodes_on_root(const ParticleDirectory& dir, const S
   struct Pair {
     std::int64_t a, b;
   };
-  struct Block {
-    std::int64_t first, n;
-  };
   std::vector<std::vector<std::int64_t>> kept_to_root(1);
   for (Index a = 0; a < dir.n_entries(); ++a)
     if (rat.entry_active[a]) kept_to_root[0].push_back(dir.first_entry() + a);
   std::vector<std::vector<Pair>> pairs_to_root(1);
   for (size_t e = 0; e < links.size(); ++e)
     if (rat.link_alive[e]) pairs_to_root[0].push_back({s.id[links[e].edge.i], s.id[links[e].edge.j]});
-  std::vector<std::vector<Block>> block_to_root(1, {Block{dir.first_entry(), dir.n_entries()}});
   const std::vector<std::int64_t> kept = exchange_records(kept_to_root, comm);  // ascending on rank 0
   kept_to_root.clear();
   const std::vector<Pair> pairs = exchange_records(pairs_to_root, comm);
   pairs_to_root.clear();
-  const std::vector<Block> blocks = exchange_records(block_to_root, comm);
 
   std::vector<std::vector<PetscInt>> node_to_rank;
   node_begin.assign(size + 1, 0);
@@ -59,7 +54,7 @@ std::vector<PetscInt> number_nodes_on_root(const ParticleDirectory& dir, const S
     for (int r = 0; r < size; ++r) node_begin[r + 1] += node_begin[r];
     node_to_rank.resize(size);
     for (int r = 0; r < size; ++r)
-      node_to_rank[r].assign(node_of.begin() + blocks[r].first, node_of.begin() + blocks[r].first + blocks[r].n);
+      node_to_rank[r].assign(node_of.begin() + dir.first_entry_of(r), node_of.begin() + dir.first_entry_of(r + 1));
   }
   static_assert(sizeof(Index) == sizeof(std::int64_t));
   MPI_Bcast(node_begin.data(), size + 1, MPI_INT64_T, 0, comm);

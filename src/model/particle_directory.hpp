@@ -26,6 +26,8 @@ class ParticleDirectory {
   Index n_entries() const { return n_; }        ///< entries held here
   /// The rank that holds the entry of input particle `id`.
   int owner_of(Index id) const;
+  /// Rank r's entries: input indices [first_entry_of(r), first_entry_of(r + 1)).
+  Index first_entry_of(int r) const { return ranges_[r]; }
 
   /// Collective: per entry, the sum of the values of all its copies (one value per local copy).
   std::vector<PetscInt> sum_to_entries(const std::vector<PetscInt>& per_copy) const;
