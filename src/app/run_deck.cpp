@@ -109,7 +109,7 @@ int run(int argc, char** argv, bool root) {
   input.packing.r = {};
   const double t_model = MPI_Wtime();
 
-  RunContext ctx{model, input, cl.output_dir.empty() ? input.output_dir : cl.output_dir, root, {}};
+  RunContext ctx{model, input, cl.output_dir.empty() ? input.output_dir : cl.output_dir, root, {}, {}};
   ctx.timings["read_input"] = t_read - t_start;
   ctx.timings["model_setup"] = t_model - t_read;
   const PeakMemory setup_memory = peak_memory(PETSC_COMM_WORLD);

@@ -90,30 +90,14 @@ std::vector<PetscInt> number_nodes_distributed(const ParticleDirectory& dir, con
   for (size_t e = 0; e < links.size(); ++e) {
     if (!rat.link_alive[e]) continue;
     const Index i = links[e].edge.i, j = links[e].edge.j;
-    if (copy_compact[i] == copy_compact[j]) continue;  // a link to the particle's own image
     edges_to[dir.owner_of(s.id[i])].push_back({copy_compact[i], copy_compact[j]});
     edges_to[dir.owner_of(s.id[j])].push_back({copy_compact[j], copy_compact[i]});
   }
-  std::vector<Edge> mine = exchange_records(edges_to, comm);
+  std::vector<std::pair<Index, Index>> arcs;
+  for (const Edge& e : exchange_records(edges_to, comm)) arcs.emplace_back(e.row, e.col);
   edges_to = {};
-  std::sort(mine.begin(), mine.end(), [](const Edge& a, const Edge& b) {
-    return a.row != b.row ? a.row < b.row : a.col < b.col;
-  });
-  DistributedGraph g;
-  g.n_global = n_total;
-  g.xadj.assign(size_t(n_kept) + 1, 0);
-  for (size_t q = 0; q < mine.size(); ++q) {
-    if (q > 0 && mine[q].row == mine[q - 1].row && mine[q].col == mine[q - 1].col) {
-      ++g.weights.back();  // several images of one pair: one edge, weighted
-      continue;
-    }
-    g.adjncy.push_back(mine[q].col);
-    g.weights.push_back(1);
-    ++g.xadj[mine[q].row - first + 1];
-  }
-  mine = {};
-  for (long k = 0; k < n_kept; ++k) g.xadj[k + 1] += g.xadj[k];
-  const std::vector<int> part = partition_graph_distributed(g, size, comm);
+  const std::vector<int> part =
+      partition_graph_distributed(weighted_adjacency(std::move(arcs), first, n_kept, n_total), size, comm);
   // Node numbers: part by part, input order within a part.
   std::vector<long> in_part(size, 0), total(size, 0);
   for (int q : part) ++in_part[q];

@@ -19,23 +19,15 @@ std::vector<int> partition_graph(Index n, const std::vector<std::pair<Index, Ind
     for (Index a = 0; a < n; ++a) part[a] = static_cast<int>(a * nparts / n);
     return part;
   }
-  // CSR adjacency without self loops; parallel links (several images of one
-  // pair) become one edge whose weight is their number.
-  std::vector<std::pair<Index, Index>> adj;
-  adj.reserve(2 * edges.size());
-  for (const auto& [i, j] : edges)
-    if (i != j) { adj.emplace_back(i, j); adj.emplace_back(j, i); }
-  std::sort(adj.begin(), adj.end());
-  std::vector<idx_t> xadj(n + 1, 0), adjncy, adjwgt;
-  adjncy.reserve(adj.size());
-  adjwgt.reserve(adj.size());
-  for (size_t q = 0; q < adj.size(); ++q) {
-    if (q > 0 && adj[q] == adj[q - 1]) { ++adjwgt.back(); continue; }
-    adjncy.push_back(static_cast<idx_t>(adj[q].second));
-    adjwgt.push_back(1);
-    ++xadj[adj[q].first + 1];
+  std::vector<std::pair<Index, Index>> arcs;
+  arcs.reserve(2 * edges.size());
+  for (const auto& [i, j] : edges) {
+    arcs.emplace_back(i, j);
+    arcs.emplace_back(j, i);
   }
-  for (Index a = 0; a < n; ++a) xadj[a + 1] += xadj[a];
+  const DistributedGraph g = weighted_adjacency(std::move(arcs), 0, n, n);
+  std::vector<idx_t> xadj(g.xadj.begin(), g.xadj.end()), adjncy(g.adjncy.begin(), g.adjncy.end()),
+      adjwgt(g.weights.begin(), g.weights.end());
   idx_t nv = static_cast<idx_t>(n), ncon = 1, np = nparts, objval = 0;
   std::vector<idx_t> p(n);
   idx_t options[METIS_NOPTIONS];
@@ -47,6 +39,25 @@ std::vector<int> partition_graph(Index n, const std::vector<std::pair<Index, Ind
   if (rc != METIS_OK) throw std::runtime_error("METIS_PartGraphKway failed (code " + std::to_string(rc) + ")");
   for (Index a = 0; a < n; ++a) part[a] = static_cast<int>(p[a]);
   return part;
+}
+
+DistributedGraph weighted_adjacency(std::vector<std::pair<Index, Index>> arcs, Index first, Index n, Index n_global) {
+  std::sort(arcs.begin(), arcs.end());
+  DistributedGraph g;
+  g.n_global = n_global;
+  g.xadj.assign(size_t(n) + 1, 0);
+  for (size_t q = 0; q < arcs.size(); ++q) {
+    if (arcs[q].first == arcs[q].second) continue;
+    if (q > 0 && arcs[q] == arcs[q - 1]) {
+      ++g.weights.back();
+      continue;
+    }
+    g.adjncy.push_back(arcs[q].second);
+    g.weights.push_back(1);
+    ++g.xadj[arcs[q].first - first + 1];
+  }
+  for (Index k = 0; k < n; ++k) g.xadj[k + 1] += g.xadj[k];
+  return g;
 }
 
 std::vector<int> partition_graph_distributed(const DistributedGraph& g, int nparts, MPI_Comm comm) {

@@ -29,6 +29,11 @@ struct DistributedGraph {
   std::vector<int> weights;
 };
 
+/// Compressed rows for vertices [first, first + n) from arcs (row, column),
+/// rows in that range: self loops dropped, repeated arcs (several images of one
+/// pair) merged into one edge whose weight is their number.
+DistributedGraph weighted_adjacency(std::vector<std::pair<Index, Index>> arcs, Index first, Index n, Index n_global);
+
 /// Collective over comm: the part (0..nparts-1) of each of this rank's
 /// vertices, from PETSc's MatPartitioning with PT-Scotch (no rank holds the
 /// whole graph). `-mat_partitioning_type` may choose another partitioner.

@@ -173,7 +173,7 @@ RunOutput run_deck_text(const std::string& deck, const fs::path& dir) {
       test::model_input_from_text(deck, {{"p.txt", test::packing_text(test::simple_cubic(kCell, 1.0))}});
   auto runner = AnalysisRegistry::instance().find(in.analysis)->prepare(in);
   Model model = build_model(in, PETSC_COMM_WORLD);
-  RunContext ctx{model, in, dir.string(), rank == 0, {}};
+  RunContext ctx{model, in, dir.string(), rank == 0, {}, {}};
   RunOutput r;
   testing::internal::CaptureStdout();
   testing::internal::CaptureStderr();
