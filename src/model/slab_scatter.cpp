@@ -43,8 +43,11 @@ SlabParticles scatter_by_slab(const Packing& on_root, double halo, bool all_on_r
   if (rank == 0) {
     to_rank.resize(size);
     const double width = out.cell.x() / size;
-    // Slabs whose halo can reach a particle: those within `reach` slabs of its own.
+    // Slabs whose halo can reach a particle: those within `reach` slabs of its
+    // own, or every other slab when that window wraps round the cell.
     const int reach = int(std::ceil(halo / width)) + 1;
+    const bool every_slab = 2 * reach + 1 >= size;
+    const int k_lo = every_slab ? 1 : -reach, k_hi = every_slab ? size - 1 : reach;
     for (Index a = 0; a < out.n_total; ++a) {
       const Vec3& x = on_root.x[a];
       ParticleRecord rec{a, {x.x(), x.y(), x.z()}, on_root.r[a], 1};
@@ -52,12 +55,10 @@ SlabParticles scatter_by_slab(const Packing& on_root, double halo, bool all_on_r
       to_rank[slab].push_back(rec);
       if (all_on_root || size == 1) continue;
       rec.own = 0;
-      std::vector<int> seen{slab};
-      for (int k = -reach; k <= reach; ++k) {
+      for (int k = k_lo; k <= k_hi; ++k) {
         const int t = ((slab + k) % size + size) % size;
-        if (std::find(seen.begin(), seen.end(), t) != seen.end()) continue;
-        seen.push_back(t);
-        if (periodic_gap(x.x(), t * width, (t + 1) * width, out.cell.x()) <= halo) to_rank[t].push_back(rec);
+        if (k != 0 && periodic_gap(x.x(), t * width, (t + 1) * width, out.cell.x()) <= halo)
+          to_rank[t].push_back(rec);
       }
     }
   }
