@@ -91,23 +91,6 @@ void write_rows(hid_t loc, const char* name, hsize_t rows, hsize_t cols, hsize_t
 
 /// Read a whole dataset (every rank, independently); `cols` gets the second
 /// dimension (1 for a 1-D dataset).
-template <class T>
-std::vector<T> read_all(hid_t loc, const char* name, hsize_t* rows = nullptr, hsize_t* cols = nullptr) {
-  const hid_t dset = H5Dopen2(loc, name, H5P_DEFAULT);
-  if (dset < 0) throw std::runtime_error(std::string("HDF5: no dataset ") + name);
-  const hid_t space = H5Dget_space(dset);
-  hsize_t dims[2] = {0, 1};
-  H5Sget_simple_extent_dims(space, dims, nullptr);
-  std::vector<T> v(dims[0] * dims[1]);
-  const herr_t e = v.empty() ? 0 : H5Dread(dset, h5type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
-  H5Sclose(space);
-  H5Dclose(dset);
-  if (e < 0) throw std::runtime_error(std::string("HDF5: reading ") + name + " failed");
-  if (rows) *rows = dims[0];
-  if (cols) *cols = dims[1];
-  return v;
-}
-
 /// Rows and columns of a dataset (columns 1 for a 1-D one).
 void dataset_shape(hid_t loc, const char* name, hsize_t* rows, hsize_t* cols = nullptr) {
   const hid_t dset = H5Dopen2(loc, name, H5P_DEFAULT);
@@ -145,6 +128,16 @@ std::vector<T> read_rows(hid_t loc, const char* name, hsize_t first, hsize_t n) 
   H5Dclose(dset);
   if (e < 0) throw std::runtime_error(std::string("HDF5: reading ") + name + " failed");
   return v;
+}
+
+/// A whole dataset (rows × columns, row-major); its shape in rows and cols.
+template <class T>
+std::vector<T> read_all(hid_t loc, const char* name, hsize_t* rows = nullptr, hsize_t* cols = nullptr) {
+  hsize_t r = 0, c = 1;
+  dataset_shape(loc, name, &r, &c);
+  if (rows) *rows = r;
+  if (cols) *cols = c;
+  return read_rows<T>(loc, name, 0, r);
 }
 
 template <class T>
@@ -394,8 +387,8 @@ Hdf5Results::Hdf5Results(const Model& model, const std::string& path, const std:
       if (file_ >= 0) {
         try {
           hsize_t np = 0, nl = 0, total = 0;
-          read_all<std::int64_t>(file_, "nodes/particle_index", &np);
-          read_all<std::int64_t>(file_, "links/global_id", &nl);
+          dataset_shape(file_, "nodes/particle_index", &np);
+          dataset_shape(file_, "links/global_id", &nl);
           link_offset(model, &total);
           same = np == hsize_t(model.n_particle_nodes) && nl == total &&
                  read_attr<std::int64_t>(file_, "last_step").at(0) >= resume_step;
