@@ -56,7 +56,6 @@ DistributedRattlers remove_rattlers_distributed(const ParticleDirectory& dir, In
   out.link_alive.assign(links.size(), 1);
   std::vector<PetscInt> degree;
   for (;;) {
-    ++out.rounds;
     std::vector<PetscInt> ends(size_t(n_copies), 0);  // a link to the particle's own image counts twice
     for (size_t e = 0; e < links.size(); ++e)
       if (out.link_alive[e]) { ++ends[links[e].first]; ++ends[links[e].second]; }

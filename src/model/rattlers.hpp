@@ -29,7 +29,7 @@ RattlerReport remove_rattlers(Index n, std::vector<LinkEdge>& links);
 struct DistributedRattlers {
   std::vector<PetscInt> entry_active;  ///< per directory entry: 1 kept, 0 removed
   std::vector<char> link_alive;        ///< per local link
-  Index n_removed = 0, n_links_removed = 0, n_two_link = 0, rounds = 0;  ///< over all ranks
+  Index n_removed = 0, n_links_removed = 0, n_two_link = 0;  ///< over all ranks
 };
 DistributedRattlers remove_rattlers_distributed(const ParticleDirectory& dir, Index n_copies,
                                                 const std::vector<std::pair<Index, Index>>& links, MPI_Comm comm);
