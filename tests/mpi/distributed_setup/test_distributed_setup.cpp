@@ -65,6 +65,23 @@ std::vector<T> all_gather(const std::vector<T>& mine, MPI_Comm comm) {
   return exchange_records(to, comm);
 }
 
+/// Every rank's links, on every rank, by global id; the image from the end positions.
+std::vector<GatheredLink> all_links(const Model& m) {
+  std::vector<GatheredLink> mine;
+  for (const auto& l : m.links) {
+    const auto nd = l.element->nodes();
+    const Vec3 b = 2.0 * l.element->link().half_branch();
+    GatheredLink g{l.global_id, m.particle(nd[0]), m.particle(nd[1]), {0, 0, 0}, {b.x(), b.y(), b.z()},
+                   l.element->link().area()};
+    const Vec3 k = (m.x(nd[0]) + b - m.x(nd[1])).cwiseQuotient(m.cell);
+    for (int d = 0; d < 3; ++d) g.shift[d] = int(std::lround(k[d]));
+    mine.push_back(g);
+  }
+  std::vector<GatheredLink> all = all_gather(mine, m.comm);
+  std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.gid < b.gid; });
+  return all;
+}
+
 Model build_from_rank0(Packing p, double ratio, PartitionMethod method = PartitionMethod::Metis) {
   if (rank_of(PETSC_COMM_WORLD) != 0) p.x.clear(), p.r.clear(), p.cell = Vec3::Zero();
   return build_model(test::make_input(p, ratio, 1.0, 0.25), PETSC_COMM_WORLD, method);
@@ -88,21 +105,13 @@ TEST_P(DistributedSetup, SameLinksNodesAndRattlersAsTheSerialReference) {
   EXPECT_EQ(m.n_particle_nodes, Index(p.size()) - ref.rattlers.n_removed);
 
   // Every kept link exactly once over the ranks, with its global id, ends, image and geometry.
-  std::vector<GatheredLink> mine;
   for (const auto& l : m.links) {
     const auto nd = l.element->nodes();
     EXPECT_GE(nd[0], m.owned_begin());  // the owner of the first end assembles it
     EXPECT_LT(nd[0], m.owned_particle_end());
     ASSERT_TRUE(m.knows(nd[1]));
-    const Vec3 b = 2.0 * l.element->link().half_branch();
-    GatheredLink g{l.global_id, m.particle(nd[0]), m.particle(nd[1]), {0, 0, 0}, {b.x(), b.y(), b.z()},
-                   l.element->link().area()};
-    const Vec3 k = (m.x(nd[0]) + b - m.x(nd[1])).cwiseQuotient(m.cell);  // the image, from the positions
-    for (int d = 0; d < 3; ++d) g.shift[d] = int(std::lround(k[d]));
-    mine.push_back(g);
   }
-  std::vector<GatheredLink> all = all_gather(mine, m.comm);
-  std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.gid < b.gid; });
+  const std::vector<GatheredLink> all = all_links(m);
   ASSERT_EQ(all.size(), ref.links.size());
   for (size_t g = 0; g < all.size(); ++g) {
     const LinkEdge& e = ref.links[g];
@@ -219,18 +228,7 @@ TEST(DistributedSetupExplicitLinks, DeckOrderAndEndsKept) {
   ModelInput in = test::model_input_from_text(deck);
   if (rank_of(PETSC_COMM_WORLD) != 0) in.packing = Packing{};
   const Model m = build_model(in, PETSC_COMM_WORLD);
-  std::vector<GatheredLink> mine;
-  for (const auto& l : m.links) {
-    const auto nd = l.element->nodes();
-    Eigen::Vector3i k = Eigen::Vector3i::Zero();
-    const Vec3 b = 2.0 * l.element->link().half_branch();
-    const Vec3 s = (m.x(nd[0]) + b - m.x(nd[1])).cwiseQuotient(m.cell);
-    for (int d = 0; d < 3; ++d) k[d] = int(std::lround(s[d]));
-    mine.push_back({l.global_id, m.particle(nd[0]), m.particle(nd[1]), {k[0], k[1], k[2]}, {b.x(), b.y(), b.z()},
-                    l.element->link().area()});
-  }
-  std::vector<GatheredLink> all = all_gather(mine, m.comm);
-  std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.gid < b.gid; });
+  const std::vector<GatheredLink> all = all_links(m);
   ASSERT_EQ(all.size(), expected.size());
   for (size_t g = 0; g < all.size(); ++g) {
     EXPECT_EQ(all[g].gid, std::int64_t(g));
