@@ -259,9 +259,9 @@ ModelInput read_model_input(const Deck& deck, const TextFileReader& read_file, b
     }
     // As for packing files: coincident particles otherwise fail later, in an
     // element, without a place (or look like rattlers).
-    check_coincident(in.packing, lines, deck.path);
     in.packing_source = "Particle records";
-    if (!load_packing) in.packing = Packing{};  // the deck is small; only rank 0 keeps its particles
+    if (load_packing) check_coincident(in.packing, lines, deck.path);
+    else in.packing = Packing{};  // only rank 0 keeps (and checks) the particles
   } else {
     throw InputError(SourceLoc{deck.path, 0, 0},
                      "no particles: expected a 'Packing file \"PATH\"' record, 'Packing generate n N', or "
