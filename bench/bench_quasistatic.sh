@@ -3,7 +3,8 @@
 # material (k_N = 1, k_S = 0.25, eps0 1e-4, epsf 5e-4, c0 2e-4, I_R 1.05),
 # uniaxial tension along x to 3e-3 in 150 nominal steps (env STEPS: another
 # count; 600 for N >= 1e4, where 2e-5 per step makes Newton fail at the damage
-# onset), stop at 1 % of the peak.
+# onset), stop at 1 % of the peak. Env INTEGRATION=implex: the IMPL-EX integration;
+# KEEP=FOLDER: keep the run's deck, steps.csv and stdout.
 # Wall time, committed steps, Newton and GMRES iterations, cuts, time per step
 # and per Newton iteration, the -log_view times of the SNES phases, peak memory.
 # Usage: bench/bench_quasistatic.sh [BUILD] [N] [MAX_STEPS] [extra linkfem options]
@@ -24,7 +25,7 @@ pack="$here/data/pack_n${N}_s1.txt"
 [ -f "$pack" ] || "$exe" pack --n "$N" --seed 1 --out "$pack" --quiet > /dev/null
 dir=$(mktemp -d)
 cat > "$dir/deck.in" <<DECK
-Analysis quasistatic stop_ratio 0.01 vtk_every 0 checkpoint_every 0
+Analysis quasistatic stop_ratio 0.01 vtk_every 0 checkpoint_every 0 integration ${INTEGRATION:-implicit}
 Packing file "$pack"
 Links ratio 1.05 material 1
 Material 1 LinkDamagePlastic kn 1.0 ks 0.25 eps0 1e-4 epsf 5e-4 c0 2e-4
@@ -60,4 +61,6 @@ print(",".join(str(x) for x in [n, nominal, ms, '"' + extra + '"', rc, round(wal
       g("SNESFunctionEval"), g("PCSetUp"), g("KSPSolve"), round(rss, 1), f"{max(s):.6e}",
       f"{s[-1] / max(s):.4f}", '"' + solver + '"']))
 PY
+# KEEP=FOLDER: keep the deck, the step table and stdout of the run there.
+if [ -n "${KEEP:-}" ]; then mkdir -p "$KEEP" && cp "$dir/deck.in" "$dir/out/steps.csv" "$dir/stdout" "$KEEP/"; fi
 rm -rf "$dir"

@@ -140,6 +140,26 @@ bool LinkDamagePlastic::evaluate(const Vec3& eps, const double* committed, doubl
   return true;
 }
 
+// IMPL-EX (docs/model.md "IMPL-EX"): κ̃ = κ_n + r (κ_n − κ_{n−1}) ≥ κ_n, since κ
+// never decreases and r ≥ 0; ω of κ̃ through the corrected law (34) rather than
+// ω extrapolated itself, which keeps ω̃ < 1. The plastic shear strain is
+// extrapolated the same way, so σ is linear in ε on each side of ε_N = 0.
+bool LinkDamagePlastic::evaluate_extrapolated(const Vec3& eps, const double* committed, const double* previous,
+                                              double ratio, double* trial, const LinkInfo& link, Vec3& sigma,
+                                              Mat3& tangent) const {
+  Vec3 s_implicit;
+  Mat3 d_implicit;
+  if (!evaluate(eps, committed, trial, link, TangentKind::Elastic, s_implicit, d_implicit))
+    return reject(committed, trial, sigma, tangent);
+  auto extrapolated = [&](Slot k) { return committed[k] + ratio * (committed[k] - previous[k]); };
+  const double omega = omega_of(extrapolated(kKappa));
+  const double kN = eps[0] > 0 ? (1 - omega) * p_.kn : p_.kn;
+  sigma = Vec3(kN * eps[0], p_.ks * (eps[1] - extrapolated(kEpsSp1)), p_.ks * (eps[2] - extrapolated(kEpsSp2)));
+  tangent = Vec3(kN, p_.ks, p_.ks).asDiagonal();
+  if (!sigma.allFinite()) return reject(committed, trial, sigma, tangent);
+  return true;
+}
+
 LINKFEM_REGISTER_MATERIAL(LinkDamagePlastic, "LinkDamagePlastic");
 
 }  // namespace linkfem

@@ -40,6 +40,13 @@ class LinkDamagePlastic : public LinkMaterial {
                 TangentKind kind, Vec3& sigma, Mat3& tangent) const override;
   Mat3 elastic_stiffness() const override;
 
+  /// IMPL-EX: the damage of the extrapolated κ̃ on the secant (1 − ω(κ̃) H(ε_N)) k_N
+  /// and shear k_S (ε_S − ε̃_Sp) about the extrapolated plastic strain; trial as
+  /// evaluate(). The tangent diag((1 − ω̃ H) k_N, k_S, k_S) is exact for that σ.
+  bool evaluate_extrapolated(const Vec3& eps, const double* committed, const double* previous, double ratio,
+                             double* trial, const LinkInfo& link, Vec3& sigma, Mat3& tangent) const override;
+  bool supports_extrapolation() const override { return true; }
+
   /// Damage ω(κ) of the corrected law (34): 0 for κ ≤ ε_0, else
   /// 1 − (ε_0/κ) exp(−(κ − ε_0)/ε_f).
   double omega_of(double kappa) const;

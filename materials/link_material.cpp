@@ -7,4 +7,9 @@ void LinkMaterial::init_history(double* h) const {
   for (size_t i = 0; i < n; ++i) h[i] = 0.0;
 }
 
+bool LinkMaterial::evaluate_extrapolated(const Vec3& eps, const double* committed, const double*, double,
+                                         double* trial, const LinkInfo& link, Vec3& sigma, Mat3& tangent) const {
+  return evaluate(eps, committed, trial, link, TangentKind::Consistent, sigma, tangent);
+}
+
 }  // namespace linkfem

@@ -40,6 +40,21 @@ class LinkMaterial {
   virtual bool evaluate(const Vec3& eps, const double* committed, double* trial, const LinkInfo& link,
                         TangentKind kind, Vec3& sigma, Mat3& tangent) const = 0;
 
+  /// IMPL-EX stress update (Oliver, Huespe & Cante 2008; docs/model.md
+  /// "IMPL-EX"): σ and its tangent from the history extrapolated linearly in
+  /// the step, h̃ = committed + ratio · (committed − previous), ratio the size of
+  /// this step over that of the last; `trial` gets the implicit update of
+  /// evaluate() for the same strain, which the next step extrapolates from. σ is
+  /// then linear in ε for a fixed h̃ (up to crack closure), so Newton converges
+  /// in a few iterations and the tangent stays positive definite past the peak.
+  /// The default serves materials without history (σ does not depend on it).
+  virtual bool evaluate_extrapolated(const Vec3& eps, const double* committed, const double* previous,
+                                     double ratio, double* trial, const LinkInfo& link, Vec3& sigma,
+                                     Mat3& tangent) const;
+  /// Does evaluate_extrapolated() mean what it says for this material? (default:
+  /// only for materials without history).
+  virtual bool supports_extrapolation() const { return history_size() == 0; }
+
   /// Elastic stiffness D = diag(k_N, k_S, k_S) (12)–(13), or its analogue.
   virtual Mat3 elastic_stiffness() const = 0;
 

@@ -369,11 +369,39 @@ StepResult QuasiStaticSolver::evaluate_state(Vec u) {
   return r;
 }
 
+double QuasiStaticSolver::extrapolation_ratio(const StepResult& last, int segment, double planned) const {
+  if (last.segment != segment) return 0.0;
+  if (dissipation_) return last.dissipation_control && dis_tau_prev_ > 0 ? dis_tau_ / dis_tau_prev_ : 1.0;
+  return !last.dissipation_control && last.increment != 0 ? std::abs(planned / last.increment) : 1.0;
+}
+
+double QuasiStaticSolver::extrapolation_error(Vec u, const StepResult& r, double peak) {
+  // The implicit stresses at the step's strains (the trial history they write
+  // is the one the extrapolated evaluation wrote: both are the implicit update).
+  const double ratio = assembler_->extrapolation();
+  assembler_->set_extrapolation(-1);
+  assembler_->assemble(u, fint_, nullptr, TangentKind::Elastic);
+  assembler_->set_extrapolation(ratio);
+  const Vec6 S = control_values(fint_) / model_.volume;
+  const int kd = frame_.driven;
+  double diff, scale;
+  if (kd >= 0) {
+    diff = std::abs((frame_.R.transpose() * S)[kd] - r.S_frame[kd]);
+    scale = std::max(peak, std::abs(r.S_frame[kd]));
+  } else {
+    diff = (S - r.S).norm();
+    scale = std::max(peak, r.S.norm());
+  }
+  return scale > 0 ? diff / scale : 0.0;
+}
+
 void QuasiStaticSolver::restore(const QuasiStaticProgress& p, const std::vector<double>& xc,
-                                const std::vector<double>& xp, const std::vector<double>& history) {
+                                const std::vector<double>& xp, const std::vector<double>& history,
+                                const std::vector<double>& previous) {
   PetscInt n = 0;
   LF_PETSC(VecGetLocalSize(xc_, &n));
-  if (PetscInt(xc.size()) != n || PetscInt(xp.size()) != n || history.size() != history_.committed_data().size())
+  if (PetscInt(xc.size()) != n || PetscInt(xp.size()) != n || history.size() != history_.committed_data().size() ||
+      (!previous.empty() && previous.size() != history.size()))
     throw std::runtime_error("restart: the checkpoint does not match this model's sizes on this rank");
   for (auto [v, src] : {std::pair{xc_.get(), &xc}, std::pair{xp_.get(), &xp}}) {
     PetscScalar* a;
@@ -382,6 +410,7 @@ void QuasiStaticSolver::restore(const QuasiStaticProgress& p, const std::vector<
     LF_PETSC(VecRestoreArray(v, &a));
   }
   history_.committed_data() = history;
+  history_.previous_data() = previous.empty() ? history : previous;
   history_.rollback();
   progress_ = p;
   dis_tau_prev_ = p.dis_tau_prev;
@@ -429,6 +458,8 @@ QuasiStaticOutcome QuasiStaticSolver::run(const std::vector<LoadSegment>& segmen
   // loop state of its last committed step.
   const bool resume = resume_;
   resume_ = false;
+  const bool implex = settings_.integration == Integration::Implex;
+  if (implex) assembler_->set_extrapolation(0.0);
   StepResult last = resume ? progress_.last : evaluate_state(u_);
   long step = resume ? progress_.step : 0;
   for (size_t si = resume ? progress_.segment : 0; si < segments.size(); ++si) {
@@ -502,6 +533,10 @@ QuasiStaticOutcome QuasiStaticSolver::run(const std::vector<LoadSegment>& segmen
         add_affine_field(model_, x_, frame_.R * (control_values(x_) - control_values(xc_)));
         LF_PETSC(VecCopy(x_, xbar_));
       }
+      if (implex) {
+        const double planned = (lam_next - lambda) * (kd >= 0 ? seg.target - a0 : (seg.target_all - eps_start).norm());
+        assembler_->set_extrapolation(extrapolation_ratio(last, int(si + 1), planned));
+      }
       PetscInt its = 0, lits = 0;
       SNESConvergedReason reason = solve_step(step + 1, &its, &lits);
       const bool forced = settings_.control.force_cut_step == step + 1 && !forced_done;
@@ -519,6 +554,18 @@ QuasiStaticOutcome QuasiStaticSolver::run(const std::vector<LoadSegment>& segmen
         const double w_new = last.w_ext + 0.5 * (last.S + r.S).dot(r.E - last.E) - r.w_stored;
         if (dir * e_new <= 0 || dir * s_new < 0 || w_new < last.dissipated - 1e-12 * std::abs(last.w_ext))
           ok = false;
+      }
+      std::string implex_why;
+      if (ok && implex) {
+        r.implex_error = extrapolation_error(work_, r, peak);
+        const double f = dissipation_ ? tau_factor : factor;
+        if (r.implex_error > settings_.implex_tolerance && f > settings_.control.min_factor * (1 + 1e-12)) {
+          char text[96];
+          std::snprintf(text, sizeof text, "IMPL-EX extrapolation error %.3g > %.3g", r.implex_error,
+                        settings_.implex_tolerance);
+          implex_why = text;
+          ok = false;
+        }
       }
       if (ok && dissipation_) {
         const double e_new = control_values(x_)[kd];
@@ -540,6 +587,7 @@ QuasiStaticOutcome QuasiStaticSolver::run(const std::vector<LoadSegment>& segmen
         double& f = dissipation_ ? tau_factor : factor;
         const std::string why = reason <= 0 ? rejection_reason(reason, its)
                                 : forced    ? std::string("forced by force_cut_step")
+                                : !implex_why.empty() ? implex_why
                                             : std::string("spurious solution of the dissipation constraint");
         f *= 0.5;
         // Under dissipation control a stall of Newton (a fixed |F| or a cycle:
@@ -648,7 +696,9 @@ QuasiStaticOutcome QuasiStaticSolver::run(const std::vector<LoadSegment>& segmen
       cuts = 0;
       // Growth: double after a run of easy steps; under strain control stay on
       // the grid of the doubled step so that the nominal load levels are reached exactly.
-      easy = its <= settings_.control.easy_iterations ? easy + 1 : 0;
+      // (IMPL-EX: and the extrapolation error is well below its tolerance.)
+      const bool accurate = !implex || r.implex_error <= 0.5 * settings_.implex_tolerance;
+      easy = its <= settings_.control.easy_iterations && accurate ? easy + 1 : 0;
       if (dissipation_) {
         // Δτ may grow past its start value: once the crack runs, the cell mostly
         // unloads along its secant and each step releases far less energy than

@@ -59,8 +59,23 @@ struct StepControl {
   bool direct_retry = true;
 };
 
+/// How the link materials are integrated in a step: implicitly (the history of
+/// the step's own strain, Newton on the consistent or secant tangent), or by
+/// IMPL-EX (the stress from the history extrapolated from the last two steps,
+/// LinkMaterial::evaluate_extrapolated; docs/model.md "IMPL-EX"), whose system
+/// is linear up to crack closure and keeps a positive definite tangent past the
+/// peak, at the price of a first-order error in the step size.
+enum class Integration { Implicit, Implex };
+
 struct QuasiStaticSettings {
   TangentKind tangent = TangentKind::Consistent;
+  Integration integration = Integration::Implicit;
+  /// IMPL-EX step control: the extrapolation error of a step is the difference
+  /// of the driven frame stress of the implicit stresses at its solution from
+  /// the equilibrium one, over the peak so far. A step above this is cut (down
+  /// to min_step, which is then accepted as it is); one below half of it
+  /// counts as easy for the growth of the step.
+  double implex_tolerance = 0.01;
   StepControl control;
   /// Stop a loading segment once |S_load| < stop_ratio · its peak (0: run to the target).
   double stop_ratio = 0;
@@ -91,6 +106,8 @@ struct StepResult {
   double increment = 0;  ///< applied increment of the driven value (or |ΔE|)
   std::string reason;    ///< SNES converged reason
   bool dissipation_control = false;  ///< this step was controlled by its dissipation
+  /// IMPL-EX: the extrapolation error of this step (see implex_tolerance); 0 implicitly.
+  double implex_error = 0;
 };
 
 /// Separated: a loading segment could not go on, but its driven stress had
@@ -144,8 +161,10 @@ class QuasiStaticSolver {
   /// Make the next run() continue after a checkpointed step: `xc`, `xp` are this
   /// rank's parts of committed_unknowns() and previous_unknowns(), `history` the
   /// committed history of this rank's links (HistoryStore layout). Collective.
+  /// `previous` the history committed one step before (IMPL-EX extrapolates
+  /// from both; empty: the same as `history`).
   void restore(const QuasiStaticProgress& p, const std::vector<double>& xc, const std::vector<double>& xp,
-               const std::vector<double>& history);
+               const std::vector<double>& history, const std::vector<double>& previous);
   /// Description of the SNES/KSP/PC in use.
   std::string solver_description() const;
   /// Where run() reports each rejected attempt of a step (the SNES and KSP
@@ -162,6 +181,13 @@ class QuasiStaticSolver {
   Vec6 control_values(Vec v) const;  // the 6 control-node entries, on all ranks
   void set_control_values(Vec v, const Vec6& e, const std::vector<int>& which);
   StepResult evaluate_state(Vec u);
+  /// IMPL-EX: the ratio of the coming step's size to the last one's in the
+  /// control in use (0 at a segment's first step: no extrapolation across a
+  /// change of load path; 1 at a change of control).
+  double extrapolation_ratio(const StepResult& last, int segment, double planned) const;
+  /// IMPL-EX: the extrapolation error of the solution u whose equilibrium
+  /// state is r (implex_tolerance). Leaves the trial history as it was.
+  double extrapolation_error(Vec u, const StepResult& r, double peak);
   std::string nonfinite_residual(Vec x, Vec F);
   std::string rejection_reason(SNESConvergedReason reason, PetscInt its) const;
   /// One step from the predictor in x_ (= xbar_): SNES, then the retries of

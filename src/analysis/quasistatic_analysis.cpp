@@ -28,6 +28,17 @@ namespace {
 ParamSpec params() {
   ParamSpec s;
   s.word("tangent", {"consistent", "secant", "elastic"}, "Jacobian of the Newton iterations").text("consistent");
+  s.word("integration", {"implicit", "implex"},
+         "implicit: each link's history follows its strain in the step (Newton on the tangent); implex: the "
+         "stress from the history extrapolated from the last two steps (IMPL-EX), a linear system per step with a "
+         "positive definite tangent past the peak, its error bounded by implex_tolerance")
+      .text("implicit");
+  s.real("implex_tolerance",
+         "integration implex: a step whose driven stress from the implicit stresses differs from the equilibrium "
+         "one by more than this fraction of the peak is cut (down to min_step)")
+      .positive()
+      .max(1.0)
+      .value(0.01);
   s.real("min_step", "smallest step as a fraction of the nominal increment; below it the run gives up")
       .positive()
       .max(1.0)
@@ -67,8 +78,8 @@ ParamSpec params() {
       .min(0)
       .value(0);
   s.word("control", {"auto", "strain"},
-         "auto: driven strain up to the peak, then dissipation control (follows snap-backs); strain: always the "
-         "driven strain")
+         "auto: driven strain up to the peak, then dissipation control (follows snap-backs; with integration implex "
+         "the driven strain throughout); strain: always the driven strain")
       .text("auto");
   s.integer("vtk_every", "VTK output every this many steps (0: only the last step; -1: none)").min(-1).value(0);
   s.integer("checkpoint_every", "OUTDIR/checkpoint.h5 every this many steps and at the end (0: none)")
@@ -180,7 +191,11 @@ class QuasiStaticRunner : public AnalysisRunner {
         std::fprintf(stderr, "linkfem: warning: the deck differs from the one that wrote %s\n", restart.c_str());
       resume_step = c.progress.step;
       restart_rows = c.own_rows_only ? " (each rank read its own rows)" : " (the writer's partition differs: every rank read all rows)";
-      solver.restore(c.progress, c.xc, c.xp, c.history);
+      if (settings_.integration == Integration::Implex && c.previous_history.empty() && c.progress.step > 0)
+        throw InputError("--restart: '" + restart +
+                         "' has no links/history_previous, which integration implex extrapolates from (written "
+                         "by an older linkfem)");
+      solver.restore(c.progress, c.xc, c.xp, c.history, c.previous_history);
     }
     PetscInt stop_after = 0;
     PetscOptionsGetInt(nullptr, nullptr, "-linkfem_stop_after_step", &stop_after, nullptr);
@@ -270,6 +285,14 @@ std::unique_ptr<AnalysisRunner> prepare(const ModelInput& in) {
   QuasiStaticSettings s;
   const std::string& t = p.string("tangent");
   s.tangent = t == "secant" ? TangentKind::Secant : t == "elastic" ? TangentKind::Elastic : TangentKind::Consistent;
+  s.integration = p.string("integration") == "implex" ? Integration::Implex : Integration::Implicit;
+  if (s.integration == Integration::Implex)
+    for (const auto& [id, m] : in.materials)
+      if (!m.material->supports_extrapolation())
+        throw InputError(m.loc, "material " + std::to_string(id) + " (" + m.type +
+                                    ") has no IMPL-EX stress update (LinkMaterial::evaluate_extrapolated), which "
+                                    "'integration implex' needs; use 'integration implicit'");
+  s.implex_tolerance = p.real("implex_tolerance");
   s.control.min_factor = p.real("min_step");
   s.control.max_factor = double(p.integer("max_step"));
   s.control.easy_iterations = int(p.integer("easy_its"));
@@ -280,7 +303,10 @@ std::unique_ptr<AnalysisRunner> prepare(const ModelInput& in) {
   s.control.force_cut_step = p.integer("force_cut_step");
   s.stop_ratio = p.real("stop_ratio");
   s.separated_ratio = p.real("separated_ratio");
-  s.dissipation_after_peak = p.string("control") == "auto";
+  // IMPL-EX follows the peak under the driven strain: for the extrapolated (fixed)
+  // damage the energy constraint of dissipation control has no solution that
+  // releases energy, and a snap-back is passed in steps of min_step instead.
+  s.dissipation_after_peak = p.string("control") == "auto" && s.integration == Integration::Implicit;
   auto segs = parse_load_records(in.analysis_records, p.record_loc());
   return std::make_unique<QuasiStaticRunner>(s, std::move(segs), p.integer("vtk_every"), p.integer("checkpoint_every"));
 }

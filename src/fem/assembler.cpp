@@ -133,9 +133,13 @@ bool Assembler::assemble(Vec u, Vec f_int, Mat K, TangentKind kind, Coupling cou
     const Vec3 eps = l.element->strain(element_dofs(e));
     Vec3 sigma;
     Mat3 D;
-    if (!l.material->evaluate(eps, history_.committed(e), history_.trial(e), l.element->link().info(), kind,
-                              sigma, D))
-      ok = 0;
+    const bool admissible =
+        extrapolating()
+            ? l.material->evaluate_extrapolated(eps, history_.committed(e), history_.previous(e), extrapolation_,
+                                                history_.trial(e), l.element->link().info(), sigma, D)
+            : l.material->evaluate(eps, history_.committed(e), history_.trial(e), l.element->link().info(), kind,
+                                   sigma, D);
+    if (!admissible) ok = 0;
     if (f_int) {
       const ElemVec f = l.element->force(sigma);
       LF_PETSC(VecSetValuesBlocked(f_int, nn, idx, f.data(), ADD_VALUES));

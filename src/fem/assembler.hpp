@@ -41,6 +41,14 @@ class Assembler {
   /// reported an inadmissible state (on any rank).
   bool assemble(Vec u, Vec f_int, Mat K, TangentKind kind, Coupling coupling = Coupling::Full);
 
+  /// IMPL-EX: from now on assemble() evaluates the materials' extrapolated
+  /// stress (LinkMaterial::evaluate_extrapolated, `kind` ignored) with this
+  /// ratio of step sizes; a negative ratio goes back to the implicit update.
+  /// for_each_link() always sees the implicit stress.
+  void set_extrapolation(double ratio) { extrapolation_ = ratio; }
+  bool extrapolating() const { return extrapolation_ >= 0; }
+  double extrapolation() const { return extrapolation_; }
+
   /// Visit this rank's links at solution u (trial history is written as in assemble()).
   void for_each_link(Vec u, const std::function<void(const LinkState&)>& visit);
 
@@ -55,6 +63,7 @@ class Assembler {
   std::vector<std::array<Index, 3>> local_block_;  // per link: block of each node in the local form
   const PetscScalar* local_ = nullptr;
   PetscVec local_form_;
+  double extrapolation_ = -1;  // IMPL-EX ratio; < 0: implicit
 };
 
 }  // namespace linkfem

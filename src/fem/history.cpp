@@ -9,7 +9,7 @@ HistoryStore::HistoryStore(const Model& model) {
   committed_.assign(offset_.back(), 0.0);
   for (size_t e = 0; e < model.links.size(); ++e)
     if (size(e) > 0) model.links[e].material->init_history(committed_.data() + offset_[e]);
-  trial_ = committed_;
+  trial_ = previous_ = committed_;
 }
 
 }  // namespace linkfem

@@ -215,11 +215,12 @@ hsize_t link_offset(const Model& m, hsize_t* total) {
   return hsize_t(off);
 }
 
-/// Committed history of this rank's links, padded to `cols` columns with 0.
-std::vector<double> history_rows(const Model& m, QuasiStaticSolver& solver, hsize_t cols) {
+/// Committed history of this rank's links (or the one committed a step
+/// before), padded to `cols` columns with 0.
+std::vector<double> history_rows(const Model& m, QuasiStaticSolver& solver, hsize_t cols, bool previous = false) {
   std::vector<double> h(m.links.size() * cols, 0.0);
   for (size_t l = 0; l < m.links.size(); ++l) {
-    const double* c = solver.history().committed(l);
+    const double* c = previous ? solver.history().previous(l) : solver.history().committed(l);
     std::copy(c, c + solver.history().size(l), h.begin() + long(l * cols));
   }
   return h;
@@ -241,14 +242,17 @@ void pack(const StepResult& r, double* v) {
   for (int i = 0; i < 6; ++i) v[i] = r.E[i], v[6 + i] = r.S[i], v[12 + i] = r.S_frame[i];
   const double rest[] = {r.E_load,           r.S_load,       r.w_ext,
                          r.w_stored,         r.dissipated,   double(r.n_damaged),
-                         double(r.n_broken), double(r.step), double(r.segment)};
-  std::copy(rest, rest + 9, v + 18);
+                         double(r.n_broken), double(r.step), double(r.segment),
+                         r.increment,        double(r.dissipation_control)};
+  std::copy(rest, rest + 11, v + 18);
 }
 StepResult unpack(const double* v) {
   StepResult r;
   for (int i = 0; i < 6; ++i) r.E[i] = v[i], r.S[i] = v[6 + i], r.S_frame[i] = v[12 + i];
   r.E_load = v[18], r.S_load = v[19], r.w_ext = v[20], r.w_stored = v[21], r.dissipated = v[22];
   r.n_damaged = long(v[23]), r.n_broken = long(v[24]), r.step = long(v[25]), r.segment = int(v[26]);
+  // The last step's size and control: IMPL-EX's extrapolation ratio needs them.
+  r.increment = v[27], r.dissipation_control = v[28] != 0;
   return r;
 }
 
@@ -495,6 +499,8 @@ void write_checkpoint(const std::string& path, QuasiStaticSolver& solver, const 
     const hid_t lg = make_group(f, "links");
     write_rows(lg, "global_id", nl, kOneD, off, m.links.size(), gid.data());
     write_rows(lg, "history", nl, cols, off, m.links.size(), h.data());
+    const std::vector<double> hp = history_rows(m, solver, cols, true);
+    write_rows(lg, "history_previous", nl, cols, off, m.links.size(), hp.data());
     H5Gclose(lg);
   } catch (...) {
     H5Fclose(f);
@@ -563,12 +569,16 @@ Checkpoint read_checkpoint(const std::string& path, const Model& m, QuasiStaticS
     for (size_t l = 0; l < m.links.size() && same; ++l) same = gid[l] == m.links[l].global_id;
     MPI_Allreduce(MPI_IN_PLACE, &same, 1, MPI_INT, MPI_MIN, m.comm);
     hsize_t node_row0 = b, link_row0 = off;
-    std::vector<double> xc, xp, hist;
+    std::vector<double> xc, xp, hist, hist_prev;
+    // The history a step before the last: IMPL-EX extrapolates from it (older
+    // checkpoints lack it; an implicit run does not need it).
+    const bool has_previous = H5Lexists(f, "links/history_previous", H5P_DEFAULT) > 0;
     c.own_rows_only = same;
     if (same) {
       xc = read_rows<double>(f, "nodes/x_committed", b, e - b);
       xp = read_rows<double>(f, "nodes/x_previous", b, e - b);
       hist = read_rows<double>(f, "links/history", off, m.links.size());
+      if (has_previous) hist_prev = read_rows<double>(f, "links/history_previous", off, m.links.size());
     } else {
       node_row0 = link_row0 = 0;
       pi = read_all<std::int64_t>(f, "nodes/particle_index");
@@ -576,6 +586,7 @@ Checkpoint read_checkpoint(const std::string& path, const Model& m, QuasiStaticS
       xc = read_all<double>(f, "nodes/x_committed");
       xp = read_all<double>(f, "nodes/x_previous");
       hist = read_all<double>(f, "links/history");
+      if (has_previous) hist_prev = read_all<double>(f, "links/history_previous");
     }
     std::unordered_map<std::int64_t, size_t> row_of_particle, row_of_link;
     for (size_t i = 0; i < pi.size(); ++i) row_of_particle[pi[i]] = node_row0 + i;
@@ -600,6 +611,10 @@ Checkpoint read_checkpoint(const std::string& path, const Model& m, QuasiStaticS
                          path + "'");
       const double* h = hist.data() + (it->second - link_row0) * cols;
       c.history.insert(c.history.end(), h, h + solver.history().size(l));
+      if (has_previous) {
+        const double* hp = hist_prev.data() + (it->second - link_row0) * cols;
+        c.previous_history.insert(c.previous_history.end(), hp, hp + solver.history().size(l));
+      }
     }
   } catch (...) {
     H5Fclose(f);

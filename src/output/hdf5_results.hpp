@@ -48,6 +48,7 @@ struct Checkpoint {
   QuasiStaticProgress progress;
   std::vector<double> xc, xp;   ///< this rank's rows of the unknowns (6 per owned node)
   std::vector<double> history;  ///< committed history of this rank's links
+  std::vector<double> previous_history;  ///< the one committed a step before (empty: not in the file)
   std::string deck_text;        ///< of the run that wrote it
   bool own_rows_only = false;   ///< same partition as the writer: each rank read only its rows
 };

@@ -158,21 +158,21 @@ TEST(Hdf5Results, FileHoldsTheSolverState) {
   H5Fclose(f);
 }
 
-TEST(Hdf5Checkpoint, RestartContinuesLikeAnUninterruptedRun) {
+void expect_restart_continues_like_an_uninterrupted_run(const QuasiStaticSettings& settings, const char* name) {
   const ModelInput in = input();
   Model m = build_model(in, PETSC_COMM_WORLD);
-  const fs::path dir = temp_dir("restart");
+  const fs::path dir = temp_dir(name);
   const std::string path = (dir / "checkpoint.h5").string();
 
   std::vector<StepResult> full;
   {
-    QuasiStaticSolver s(m, {});
+    QuasiStaticSolver s(m, settings);
     s.run(
         segments(), [&](const StepResult& r) { full.push_back(r); }, nullptr);
   }
-  std::vector<double> xc, xp, hist;
+  std::vector<double> xc, xp, hist, hist_prev;
   {
-    QuasiStaticSolver s(m, {});
+    QuasiStaticSolver s(m, settings);
     try {
       s.run(
           segments(),
@@ -182,6 +182,7 @@ TEST(Hdf5Checkpoint, RestartContinuesLikeAnUninterruptedRun) {
               xc = local(s.committed_unknowns());
               xp = local(s.previous_unknowns());
               hist = s.history().committed_data();
+              hist_prev = s.history().previous_data();
               throw Stop{};
             }
           },
@@ -189,7 +190,7 @@ TEST(Hdf5Checkpoint, RestartContinuesLikeAnUninterruptedRun) {
     } catch (const Stop&) {
     }
   }
-  QuasiStaticSolver s(m, {});
+  QuasiStaticSolver s(m, settings);
   const Checkpoint c = read_checkpoint(path, m, s);
   EXPECT_EQ(c.deck_text, kDeck);
   EXPECT_EQ(c.progress.step, 2);
@@ -199,13 +200,14 @@ TEST(Hdf5Checkpoint, RestartContinuesLikeAnUninterruptedRun) {
   EXPECT_EQ(c.xc, xc);
   EXPECT_EQ(c.xp, xp);
   EXPECT_EQ(c.history, hist);
-  s.restore(c.progress, c.xc, c.xp, c.history);
+  EXPECT_EQ(c.previous_history, hist_prev);
+  s.restore(c.progress, c.xc, c.xp, c.history, c.previous_history);
   std::vector<StepResult> rest;
   s.run(
       segments(), [&](const StepResult& r) { rest.push_back(r); }, nullptr);
-  ASSERT_EQ(rest.size(), 2u);
-  ASSERT_EQ(full.size(), 4u);
-  for (size_t i = 0; i < 2; ++i) {
+  ASSERT_GE(full.size(), 4u);  // 4 nominal steps, more where IMPL-EX cut them
+  ASSERT_EQ(rest.size(), full.size() - 2);
+  for (size_t i = 0; i < rest.size(); ++i) {
     const StepResult& a = rest[i];
     const StepResult& b = full[2 + i];
     EXPECT_EQ(a.step, b.step);
@@ -214,6 +216,18 @@ TEST(Hdf5Checkpoint, RestartContinuesLikeAnUninterruptedRun) {
     EXPECT_NEAR(a.w_ext, b.w_ext, 1e-12 * b.w_ext);
     EXPECT_EQ(a.n_damaged, b.n_damaged);
   }
+}
+
+TEST(Hdf5Checkpoint, RestartContinuesLikeAnUninterruptedRun) {
+  expect_restart_continues_like_an_uninterrupted_run({}, "restart");
+}
+
+// IMPL-EX extrapolates from the last two committed histories: without the
+// second one in the checkpoint the restarted steps would differ.
+TEST(Hdf5Checkpoint, ImplexRestartContinuesLikeAnUninterruptedRun) {
+  QuasiStaticSettings s;
+  s.integration = Integration::Implex;
+  expect_restart_continues_like_an_uninterrupted_run(s, "restart_implex");
 }
 
 TEST(Hdf5Checkpoint, FailedWriteKeepsThePreviousCheckpoint) {

@@ -31,3 +31,12 @@ set_tests_properties(plugin_list PROPERTIES LABELS regression TIMEOUT 30
 add_test(NAME plugin_clash_deck COMMAND ${LINKFEM_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/clash.in)
 set_tests_properties(plugin_clash_deck PROPERTIES LABELS regression TIMEOUT 30 ENVIRONMENT LINKFEM_PLUGIN_PATH=${plugin_dir}
   PASS_REGULAR_EXPRESSION "clash\\.in:[0-9]+:[0-9]+: plug-in '[^']*/libclash_builtin\\.so' registers material 'LinkElastic', which is already registered \\(built-in\\)")
+# integration implex with a material that cannot extrapolate its history: exit 1 at the Material record.
+add_test(NAME plugin_implex_unsupported
+         COMMAND ${LINKFEM_PYTHON} ${PROJECT_SOURCE_DIR}/tests/bad_inputs/expect_error.py ${LINKFEM_EXE}
+                 ${CMAKE_CURRENT_BINARY_DIR}/out/implex_unsupported
+                 "implex_unsupported.in:10:1: material 1 (MohrCoulombDamage) has no IMPL-EX stress update"
+                 implex_unsupported.in
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(plugin_implex_unsupported PROPERTIES LABELS regression TIMEOUT 30
+  ENVIRONMENT LINKFEM_PLUGIN_PATH=${plugin_dir})
