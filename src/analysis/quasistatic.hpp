@@ -62,7 +62,7 @@ struct StepControl {
 /// How the link materials are integrated in a step: implicitly (the history of
 /// the step's own strain, Newton on the consistent or secant tangent), or by
 /// IMPL-EX (the stress from the history extrapolated from the last two steps,
-/// LinkMaterial::evaluate_extrapolated; docs/model.md "IMPL-EX"), whose system
+/// LinkMaterial::evaluate_extrapolated; docs/validation.md "IMPL-EX"), whose system
 /// is linear up to crack closure and keeps a positive definite tangent past the
 /// peak, at the price of a first-order error in the step size.
 enum class Integration { Implicit, Implex };

@@ -115,11 +115,12 @@ std::vector<StepResult> read_steps_csv(const std::string& path, long last_step) 
     char control[32] = "";
     const int n = std::sscanf(
         line,
-        "%ld,%d,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%ld,%ld,%d,%d,%d,%lf,%31s",
+        "%ld,%d,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%ld,%ld,%d,%d,%d,%lf,%31[^,\n],%lf",
         &r.step, &r.segment, &v[0], &v[1], &v[2], &v[3], &v[4], &v[5], &v[6], &v[7], &v[8], &v[9], &v[10], &v[11],
         &r.E_load, &r.S_load, &r.w_ext, &r.w_stored, &r.dissipated, &r.n_damaged, &r.n_broken, &r.snes_its,
-        &r.ksp_its, &r.cuts, &r.increment, control);
-    if (n != 26 || r.step > last_step) break;
+        &r.ksp_its, &r.cuts, &r.increment, control, &r.implex_error);
+    // (26 fields: a table written before the implex_error column.)
+    if (n < 26 || r.step > last_step) break;
     for (int i = 0; i < 6; ++i) r.E[i] = v[i], r.S[i] = v[6 + i];
     r.dissipation_control = std::string(control) == "dissipation";
     rows.push_back(r);

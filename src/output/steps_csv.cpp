@@ -6,7 +6,7 @@ namespace linkfem {
 
 const char* StepsCsv::header() {
   return "step,segment,E_xx,E_yy,E_zz,E_yz,E_zx,E_xy,S_xx,S_yy,S_zz,S_yz,S_zx,S_xy,E_load,S_load,"
-         "w_ext,w_stored,dissipated,n_damaged,n_broken,snes_its,ksp_its,cuts,increment,control";
+         "w_ext,w_stored,dissipated,n_damaged,n_broken,snes_its,ksp_its,cuts,increment,control,implex_error";
 }
 
 StepsCsv::StepsCsv(const std::string& path) {
@@ -24,9 +24,9 @@ void StepsCsv::write(const StepResult& r) {
   std::fprintf(f_, "%ld,%d", r.step, r.segment);
   for (int i = 0; i < 6; ++i) std::fprintf(f_, ",%.12e", r.E[i]);
   for (int i = 0; i < 6; ++i) std::fprintf(f_, ",%.12e", r.S[i]);
-  std::fprintf(f_, ",%.12e,%.12e,%.12e,%.12e,%.12e,%ld,%ld,%d,%d,%d,%.6e,%s\n", r.E_load, r.S_load, r.w_ext,
+  std::fprintf(f_, ",%.12e,%.12e,%.12e,%.12e,%.12e,%ld,%ld,%d,%d,%d,%.6e,%s,%.6e\n", r.E_load, r.S_load, r.w_ext,
                r.w_stored, r.dissipated, r.n_damaged, r.n_broken, r.snes_its, r.ksp_its, r.cuts, r.increment,
-               r.dissipation_control ? "dissipation" : "strain");
+               r.dissipation_control ? "dissipation" : "strain", r.implex_error);
   std::fflush(f_);
 }
 
