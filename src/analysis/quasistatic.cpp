@@ -39,6 +39,11 @@ struct OutsideDomain : std::domain_error {
 
 QuasiStaticSolver::QuasiStaticSolver(const Model& model, QuasiStaticSettings settings)
     : model_(model), settings_(settings), history_(model), jacobian_kind_(settings.tangent) {
+  // IMPL-EX follows the peak under the driven strain: for the extrapolated
+  // damage, fixed within a step, the energy constraint of dissipation control
+  // has no solution that releases energy (tried: the strain runs off to where
+  // the cell is elastic again). A snap-back is passed in steps of min_factor.
+  if (settings_.integration == Integration::Implex) settings_.dissipation_after_peak = false;
   assembler_ = std::make_unique<Assembler>(model_, history_);
   e0_ = PetscInt(kDofsPerNode * model_.control_node);
   for (int r = 0; r + 1 < int(model_.node_begin.size()); ++r)
@@ -371,8 +376,7 @@ StepResult QuasiStaticSolver::evaluate_state(Vec u) {
 
 double QuasiStaticSolver::extrapolation_ratio(const StepResult& last, int segment, double planned) const {
   if (last.segment != segment) return 0.0;
-  if (dissipation_) return last.dissipation_control && dis_tau_prev_ > 0 ? dis_tau_ / dis_tau_prev_ : 1.0;
-  return !last.dissipation_control && last.increment != 0 ? std::abs(planned / last.increment) : 1.0;
+  return last.increment != 0 ? std::abs(planned / last.increment) : 1.0;
 }
 
 double QuasiStaticSolver::extrapolation_error(Vec u, const StepResult& r, double peak) {
@@ -558,8 +562,7 @@ QuasiStaticOutcome QuasiStaticSolver::run(const std::vector<LoadSegment>& segmen
       std::string implex_why;
       if (ok && implex) {
         r.implex_error = extrapolation_error(work_, r, peak);
-        const double f = dissipation_ ? tau_factor : factor;
-        if (r.implex_error > settings_.implex_tolerance && f > settings_.control.min_factor * (1 + 1e-12)) {
+        if (r.implex_error > settings_.implex_tolerance && factor > settings_.control.min_factor * (1 + 1e-12)) {
           char text[96];
           std::snprintf(text, sizeof text, "IMPL-EX extrapolation error %.3g > %.3g", r.implex_error,
                         settings_.implex_tolerance);

@@ -84,6 +84,7 @@ struct QuasiStaticSettings {
   double separated_ratio = 0.02;
   /// After the peak of a loading segment with one driven component, control the
   /// step by its dissipated energy instead of the driven strain (follows snap-backs).
+  /// Ignored by IMPL-EX, which always drives the strain.
   bool dissipation_after_peak = true;
   double stabilization = 1e-8;  ///< see stabilised_copy()
 };
@@ -181,9 +182,9 @@ class QuasiStaticSolver {
   Vec6 control_values(Vec v) const;  // the 6 control-node entries, on all ranks
   void set_control_values(Vec v, const Vec6& e, const std::vector<int>& which);
   StepResult evaluate_state(Vec u);
-  /// IMPL-EX: the ratio of the coming step's size to the last one's in the
-  /// control in use (0 at a segment's first step: no extrapolation across a
-  /// change of load path; 1 at a change of control).
+  /// IMPL-EX: the ratio of the coming step's increment of the driven strain to
+  /// the last one's (0 at a segment's first step: no extrapolation across a
+  /// change of load path).
   double extrapolation_ratio(const StepResult& last, int segment, double planned) const;
   /// IMPL-EX: the extrapolation error of the solution u whose equilibrium
   /// state is r (implex_tolerance). Leaves the trial history as it was.

@@ -304,10 +304,7 @@ std::unique_ptr<AnalysisRunner> prepare(const ModelInput& in) {
   s.control.force_cut_step = p.integer("force_cut_step");
   s.stop_ratio = p.real("stop_ratio");
   s.separated_ratio = p.real("separated_ratio");
-  // IMPL-EX follows the peak under the driven strain: for the extrapolated (fixed)
-  // damage the energy constraint of dissipation control has no solution that
-  // releases energy, and a snap-back is passed in steps of min_step instead.
-  s.dissipation_after_peak = p.string("control") == "auto" && s.integration == Integration::Implicit;
+  s.dissipation_after_peak = p.string("control") == "auto";  // (not with IMPL-EX: QuasiStaticSolver)
   auto segs = parse_load_records(in.analysis_records, p.record_loc());
   return std::make_unique<QuasiStaticRunner>(s, std::move(segs), p.integer("vtk_every"), p.integer("checkpoint_every"));
 }

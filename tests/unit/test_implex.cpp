@@ -1,4 +1,4 @@
-// IMPL-EX stress update of LinkDamagePlastic (docs/model.md "IMPL-EX") against
+// IMPL-EX stress update of LinkDamagePlastic (docs/validation.md "IMPL-EX") against
 // hand-extrapolated histories and the closed form of monotonic tension, and the
 // history store's previous step that it extrapolates from.
 #include <gtest/gtest.h>

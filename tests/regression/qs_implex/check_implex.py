@@ -8,7 +8,7 @@ tension of the YADE N = 100 cell through the peak to separation:
     steps dissipate less by then);
   - every step is solved in a few Newton iterations (the system is linear up to
     crack closure) and the run reaches separation (stop_ratio);
-  - on 2 ranks the IMPL-EX curve is the serial one (same steps, 1e-8 of the peak).
+  - on 2 ranks the IMPL-EX curve (200 steps) is the serial one (same steps, 1e-8 of the peak).
 usage: check_implex.py LINKFEM DATA_DIR OUT_DIR MPIEXEC..."""
 import os
 import sys
@@ -49,8 +49,9 @@ peak_ref = ref["S_load"].max()
 e_common = 1.5 * ref["E_load"][int(np.argmax(ref["S_load"]))]  # well past the peak
 ok = True
 errors = []
+runs = {}
 for steps, tolerance in ((200, 0.01), (400, 0.005), (800, 0.0025)):
-    s = tension(f"implex{steps}", "implex", steps, tolerance=tolerance)
+    s = runs[steps] = tension(f"implex{steps}", "implex", steps, tolerance=tolerance)
     err = abs(s["S_load"].max() - peak_ref) / peak_ref
     errors.append(err)
     print(f"implex, {steps} nominal steps: {len(s['step'])} steps, peak {s['S_load'].max():.6e} "
@@ -66,8 +67,8 @@ d_ref, d_ix = dissipated_at(ref, e_common), dissipated_at(s, e_common)
 ok &= check("dissipated energy past the peak", abs(d_ix - d_ref) <= 0.05 * d_ref,
             f"at E_load = {e_common:.3e}: {d_ix:.4e} vs implicit {d_ref:.4e}")
 
-a = s
-b = tension("implex800_np2", "implex", 800, ranks=2, tolerance=0.0025)
+a = runs[200]
+b = tension("implex200_np2", "implex", 200, ranks=2)
 ok &= check("2 ranks: same number of steps", len(a["step"]) == len(b["step"]), f"{len(a['step'])} vs {len(b['step'])}")
 if len(a["step"]) == len(b["step"]):
     ds = np.abs(a["S_load"] - b["S_load"]).max() / a["S_load"].max()
