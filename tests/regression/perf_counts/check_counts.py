@@ -11,7 +11,10 @@ the AMG solver and checks
   - that the quasi-static tension of the same cell takes one Newton iteration per
     step while every link is elastic (the problem is linear there, so an exact
     Newton step solves it: more means a predictor or Jacobian fault), with the
-    GMRES iterations per step against a recorded baseline (+20 %).
+    GMRES iterations per step against a recorded baseline (+20 %),
+  - that IMPL-EX (integration implex) takes the same cell through the peak and
+    the stress drop in 40 steps with Newton and GMRES iterations in all against
+    a recorded baseline (+20 %).
 usage: check_counts.py LINKFEM PACKING OUTDIR
 """
 import csv
@@ -34,6 +37,9 @@ BASELINE = {"direct": 2, "gamg": 17}
 # Newton iterations and 81-170 GMRES iterations per step.
 QS_BASELINE = 34
 QS_ELASTIC_STEPS = 4  # the first link reaches eps0 = 1e-4 after step 5 at 2e-5 per step
+# IMPL-EX, the first 40 steps (peak at step 11, down to 3 % of it), measured: 68
+# Newton and 2 550 GMRES iterations (one step cut on its extrapolation error).
+IMPLEX_STEPS, IMPLEX_BASELINE = 40, {"snes_its": 68, "ksp_its": 2550}
 
 os.makedirs(out, exist_ok=True)
 deck = os.path.join(out, "counts.in")
@@ -87,12 +93,18 @@ for name, opts in (("direct", ()), ("gamg", ("-pc_type", "gamg"))):
 
 # Quasi-static: the first steps are elastic (no link damaged, checked below).
 qdeck = os.path.join(out, "qs.in")
-with open(qdeck, "w") as f:
-    f.write(f'Analysis quasistatic vtk_every 0 checkpoint_every 0\nPacking file "{packing}"\n'
-            f'Links ratio {RATIO} material 1\n'
-            'Material 1 LinkDamagePlastic kn 1.0 ks 0.25 eps0 1e-4 epsf 5e-4 c0 2e-4\n'
-            'Load uniaxial angles 0 0 strain 3e-3 steps 150\n'
-            f'Output dir "{os.path.join(out, "qs")}"\n')
+
+
+def tension_deck(path, name, integration):
+    with open(path, "w") as f:
+        f.write(f'Analysis quasistatic vtk_every 0 checkpoint_every 0 integration {integration}\n'
+                f'Packing file "{packing}"\nLinks ratio {RATIO} material 1\n'
+                'Material 1 LinkDamagePlastic kn 1.0 ks 0.25 eps0 1e-4 epsf 5e-4 c0 2e-4\n'
+                'Load uniaxial angles 0 0 strain 3e-3 steps 150\n'
+                f'Output dir "{os.path.join(out, name)}"\n')
+
+
+tension_deck(qdeck, "qs", "implicit")
 subprocess.run([exe, qdeck, "-linkfem_stop_after_step", str(QS_ELASTIC_STEPS)], check=True,
                stdout=subprocess.DEVNULL)
 with open(os.path.join(out, "qs", "steps.csv")) as f:
@@ -109,6 +121,23 @@ for r in steps:
         failures.append(f"quasistatic: step {r['step']} took {r['snes_its']} Newton iterations, an elastic step needs 1")
     if int(r["ksp_its"]) > limit:
         failures.append(f"quasistatic: step {r['step']} took {r['ksp_its']} GMRES iterations, baseline {QS_BASELINE}")
+
+# IMPL-EX through the peak: the work in all, and that the peak was passed.
+ideck = os.path.join(out, "implex.in")
+tension_deck(ideck, "implex", "implex")
+subprocess.run([exe, ideck, "-linkfem_stop_after_step", str(IMPLEX_STEPS)], check=True, stdout=subprocess.DEVNULL)
+with open(os.path.join(out, "implex", "steps.csv")) as f:
+    steps = list(csv.DictReader(f))
+s_load = [float(r["S_load"]) for r in steps]
+print(f"implex: {len(steps)} steps, end {s_load[-1] / max(s_load):.3f} of the peak, " +
+      ", ".join(f"{k} {sum(int(r[k]) for r in steps)} (limit {int(b * 1.2 + 0.999)})"
+                for k, b in IMPLEX_BASELINE.items()))
+if len(steps) != IMPLEX_STEPS or s_load[-1] > 0.5 * max(s_load):
+    failures.append(f"implex: {len(steps)} steps ending at {s_load[-1] / max(s_load):.3f} of the peak; "
+                    f"expected {IMPLEX_STEPS} steps past the peak")
+for k, b in IMPLEX_BASELINE.items():
+    if sum(int(r[k]) for r in steps) > int(b * 1.2 + 0.999):
+        failures.append(f"implex: {sum(int(r[k]) for r in steps)} {k} in {IMPLEX_STEPS} steps, baseline {b} (+20 %)")
 if failures:
     print("\n".join("FAIL: " + f for f in failures))
     sys.exit(1)
