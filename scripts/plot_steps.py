@@ -43,7 +43,7 @@ def main():
     for spec in a.curves:
         if "=" not in spec:
             sys.exit(f"plot_steps.py: expected LABEL=STEPS.csv, got '{spec}'")
-        label, files = spec.split("=", 1)
+        label, files = spec.rsplit("=", 1)  # labels may hold "=", file names not
         e, s = read_curve(files.split("+"))
         k = max(range(len(s)), key=lambda i: s[i])
         line, = ax.plot(e, s, lw=1.2, label=f"{label} ({len(s)} steps, end {s[-1] / s[k]:.1%} of peak)")
