@@ -140,7 +140,7 @@ bool LinkDamagePlastic::evaluate(const Vec3& eps, const double* committed, doubl
   return true;
 }
 
-// IMPL-EX (docs/model.md "IMPL-EX"): κ̃ = κ_n + r (κ_n − κ_{n−1}) ≥ κ_n, since κ
+// IMPL-EX (docs/validation.md "IMPL-EX"): κ̃ = κ_n + r (κ_n − κ_{n−1}) ≥ κ_n, since κ
 // never decreases and r ≥ 0; ω of κ̃ through the corrected law (34) rather than
 // ω extrapolated itself, which keeps ω̃ < 1. The plastic shear strain is
 // extrapolated the same way, so σ is linear in ε on each side of ε_N = 0.

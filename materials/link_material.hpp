@@ -40,7 +40,7 @@ class LinkMaterial {
   virtual bool evaluate(const Vec3& eps, const double* committed, double* trial, const LinkInfo& link,
                         TangentKind kind, Vec3& sigma, Mat3& tangent) const = 0;
 
-  /// IMPL-EX stress update (Oliver, Huespe & Cante 2008; docs/model.md
+  /// IMPL-EX stress update (Oliver, Huespe & Cante 2008; docs/validation.md
   /// "IMPL-EX"): σ and its tangent from the history extrapolated linearly in
   /// the step, h̃ = committed + ratio · (committed − previous), ratio the size of
   /// this step over that of the last; `trial` gets the implicit update of
