@@ -31,6 +31,29 @@ void affine_guess(const Model& m, int k, Vec x) {
   add_affine_field(m, x, e);
 }
 
+/// The right-hand side of load case k (E_k = 1, the other strains and the
+/// pinned translations 0): b = −K e_k on the free rows, the prescribed values on
+/// the others. xp is a work vector.
+void load_case_rhs(HomogenizationOperators& ops, PetscInt e0, int k, Vec xp, Vec b) {
+  LF_PETSC(VecZeroEntries(xp));
+  PetscInt lo, hi;
+  LF_PETSC(VecGetOwnershipRange(xp, &lo, &hi));
+  if (e0 + k >= lo && e0 + k < hi) LF_PETSC(VecSetValue(xp, e0 + k, 1.0, INSERT_VALUES));
+  LF_PETSC(VecAssemblyBegin(xp));
+  LF_PETSC(VecAssemblyEnd(xp));
+  prescribed_rhs_from_product(ops.strain_coupling(k), xp, ops.constraints(), b);  // K xp = K e_k
+}
+
+/// Zeroes v on the prescribed rows.
+void zero_rows(Vec v, const Constraints& c) {
+  PetscInt lo, hi;
+  LF_PETSC(VecGetOwnershipRange(v, &lo, &hi));
+  PetscScalar* a;
+  LF_PETSC(VecGetArray(v, &a));
+  for (PetscInt row : c.rows) a[row - lo] = 0;
+  LF_PETSC(VecRestoreArray(v, &a));
+}
+
 /// "load case 4 (ε_yz = 1)", for messages.
 std::string load_case_name(int k) {
   return "load case " + std::to_string(k + 1) + " (ε_" + voigt_name(k) + " = 1)";
@@ -111,16 +134,11 @@ HomogenizationResult homogenize(const Model& model, HomogenizationOperators& ops
   report("assembled and set up " + res.solver);
 
   const PetscInt e0 = PetscInt(kDofsPerNode * model.control_node);
-  PetscVec xp = asm_.create_vector(), b = asm_.create_vector(), x = asm_.create_vector();
+  PetscVec xp = asm_.create_vector(), b = asm_.create_vector(), r = asm_.create_vector();
+  PetscVec xs[6];  // the six solutions, for the energy form of D below
   for (int k = 0; k < 6; ++k) {
-    // Prescribed values: E_k = 1, all others (and the pinned translations) 0.
-    LF_PETSC(VecZeroEntries(xp));
-    PetscInt lo, hi;
-    LF_PETSC(VecGetOwnershipRange(xp, &lo, &hi));
-    if (e0 + k >= lo && e0 + k < hi) LF_PETSC(VecSetValue(xp, e0 + k, 1.0, INSERT_VALUES));
-    LF_PETSC(VecAssemblyBegin(xp));
-    LF_PETSC(VecAssemblyEnd(xp));
-    prescribed_rhs_from_product(ops.strain_coupling(k), xp, cons, b);  // K xp = K e_k
+    Vec x = (xs[k] = asm_.create_vector());
+    load_case_rhs(ops, e0, k, xp, b);
     // Start from the affine field u = H (x − x_pinned), φ = axial vector of the
     // skew part of H: it satisfies the constraints and (7), and leaves only the
     // fluctuations to the Krylov solver.
@@ -151,6 +169,27 @@ HomogenizationResult homogenize(const Model& model, HomogenizationOperators& ops
     lap("stress_recovery");
     report("load case " + std::to_string(k + 1) + "/6: " + std::to_string(res.iterations[k]) + " iterations");
   }
+
+  // The reactions (K e_i)·x_k are linear in the solver's error δ_k: off by
+  // −u_iᵀ K_ff δ_k. The energy form x_iᵀ K x_k is off by δ_iᵀ K_ff δ_k only,
+  // because K x_k* vanishes on the free rows (equilibrium): it squares the
+  // solver's relative error, so the tolerance can be the square root of the
+  // accuracy wanted (linear_solver.hpp, kHomogenizationRtol). With ρ_k = b_k −
+  // K_c x_k, the free rows' residual, x_iᵀ K x_k = (K e_i)·x_k − x_i·ρ_k
+  // (ρ_k zeroed on the prescribed rows, where x_i holds E and the pins).
+  for (int k = 0; k < 6; ++k) {
+    load_case_rhs(ops, e0, k, xp, b);
+    LF_PETSC(MatMult(ops.operator_matrix(), xs[k], r));
+    LF_PETSC(VecAYPX(r, -1.0, b));
+    zero_rows(r, cons);
+    for (int i = 0; i < 6; ++i) {
+      PetscScalar xr = 0;
+      LF_PETSC(VecDot(xs[i], r, &xr));
+      res.D(i, k) -= xr / model.volume;
+    }
+    check_stress_column(res.D, k, "energy form");
+  }
+  lap("stress_recovery");
 
   // Counting needs a sparse LDLᵀ factorisation (O(N²) in 3D): on by default for small cells.
   PetscBool count = model.n_nodes() * kDofsPerNode <= 3000 ? PETSC_TRUE : PETSC_FALSE;

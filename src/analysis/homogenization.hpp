@@ -1,7 +1,8 @@
 #pragma once
 /// Elastic homogenization (MODEL.md §3): six load cases, one unit component of E
-/// each; reactions on the E DOFs / V = columns of D_e, checked against the
-/// Love–Weber average σ = (1/V) Σ f ⊗ l.
+/// each; reactions on the E DOFs / V = columns of D_e (in the energy form
+/// x_iᵀ K x_k / V, equal to the reactions at the exact solution and quadratic in
+/// the solver's error), checked against the Love–Weber average σ = (1/V) Σ f ⊗ l.
 #include <functional>
 #include <map>
 #include <string>
@@ -13,7 +14,7 @@
 namespace linkfem {
 
 struct HomogenizationResult {
-  Mat6 D = Mat6::Zero();              ///< from the reactions
+  Mat6 D = Mat6::Zero();              ///< from the reactions, in the energy form x_iᵀ K x_k / V
   Mat6 D_love_weber = Mat6::Zero();   ///< from the link forces
   Mat6 D_affine = Mat6::Zero();       ///< affine bound (21)
   ElasticConstants constants;

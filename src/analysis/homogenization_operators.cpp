@@ -48,7 +48,7 @@ void HomogenizationOperators::set_up_solver(std::string* description) {
   LF_PETSC(MatDiagonalSet(P_, shift_, ADD_VALUES));
   if (first) {
     A_ = unshifted_operator(P_, shift_);
-    ksp_ = make_linear_solver(model_, A_, P_, &description_);
+    ksp_ = make_linear_solver(model_, A_, P_, &description_, kHomogenizationRtol);
     LF_PETSC(KSPSetInitialGuessNonzero(ksp_, PETSC_TRUE));
     // GAMG could keep its prolongators too (-pc_gamg_reuse_interpolation true),
     // but a prolongator made for another k_S/k_N is a different preconditioner:

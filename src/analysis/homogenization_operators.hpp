@@ -51,6 +51,8 @@ class HomogenizationOperators {
   /// A copy of K_c (assembled), for the zero-energy mode count of small cells.
   PetscMat constrained_copy() const;
   KSP solver() const { return ksp_; }
+  /// K_c, the Krylov operator (P minus the stabilising diagonal). After set_up_solver().
+  Mat operator_matrix() const { return A_; }
   const Constraints& constraints() const { return cons_; }
   /// Set-ups done so far (the first creates everything).
   int setups() const { return setups_; }

@@ -246,12 +246,12 @@ static std::string prefix_of(KSP ksp) {
   return prefix ? prefix : "";
 }
 
-PetscKSP make_linear_solver(const Model& m, Mat A, Mat P, std::string* description) {
+PetscKSP make_linear_solver(const Model& m, Mat A, Mat P, std::string* description, double rtol) {
   PetscKSP ksp;
   LF_PETSC(KSPCreate(m.comm, ksp.out()));
   LF_PETSC(KSPSetOperators(ksp, A, P));
   LF_PETSC(KSPSetType(ksp, KSPCG));
-  LF_PETSC(KSPSetTolerances(ksp, 1e-12, 1e-300, PETSC_DEFAULT, 2000));
+  LF_PETSC(KSPSetTolerances(ksp, rtol, 1e-300, PETSC_DEFAULT, 2000));
   // Converge on the true residual: the preconditioned one carries the
   // zero-energy-mode components amplified by 1/ε, which never decay and would
   // make CG iterate past convergence into a breakdown.

@@ -59,9 +59,17 @@ PetscMat unshifted_operator(Mat P, Vec shift);
 PetscNullSpace rigid_body_modes(const Model& m, Mat P);
 
 /// The linear solver for operator A with preconditioning matrix P. Defaults:
-/// CG; sparse Cholesky (MUMPS) for small systems, GAMG with the rigid-body near
-/// null space beyond; every -ksp_/-pc_ option overrides. Returns its description.
-PetscKSP make_linear_solver(const Model& m, Mat A, Mat P, std::string* description);
+/// CG to the relative (true) residual `rtol`; sparse Cholesky (MUMPS) for small
+/// systems, GAMG with the rigid-body near null space beyond; every -ksp_/-pc_
+/// option overrides. Returns its description.
+PetscKSP make_linear_solver(const Model& m, Mat A, Mat P, std::string* description, double rtol = 1e-12);
+
+/// The homogenization's residual tolerance. Its D_e comes from the energy form
+/// x_iᵀ K x_k, whose error is quadratic in the solver's: measured at N = 10⁴,
+/// D_e at 1e-10 is within 4e-13 of the converged one (11 CG iterations), where
+/// the reactions (K e_i)·x_k, linear in the error, were off by 1e-9 at 1e-12
+/// (16 iterations).
+constexpr double kHomogenizationRtol = 1e-10;
 
 /// Sets -<prefix><name> to value in the options database unless the user gave it.
 void default_option(const std::string& prefix, const char* name, const char* value);

@@ -316,5 +316,37 @@ TEST(Invariance, RotationBy90DegreesPermutesDe) {
   EXPECT_GT(rel(Dq, D), 1e-4);
 }
 
+// ---------------------------------------------------- inexact solves, energy form
+
+/// D_e from CG + GAMG stopped at relative residual `rtol`.
+HomogenizationResult run_iterative(const Packing& p, const char* rtol) {
+  test::ScopedOption amg("-pc_type", "gamg");
+  test::ScopedOption tol("-ksp_rtol", rtol);
+  return run(p, 1.05, kN, kS);
+}
+
+// D_e is the energy form x_iᵀ K x_k: its error is the product of two load
+// cases' errors, so it falls with the square of the solver's tolerance, where
+// the reactions and the Love–Weber average (linear in x) fall with it. The
+// reference is the direct (MUMPS Cholesky) solve, exact to rounding.
+TEST(InexactSolve, EnergyFormErrorIsQuadraticInTheTolerance) {
+  const Packing p = yade(400);
+  const Mat6 D = run(p, 1.05, kN, kS).D;
+  const HomogenizationResult coarse = run_iterative(p, "1e-4"), fine = run_iterative(p, "1e-6");
+  ASSERT_LT(fine.iterations[0], 100) << "GAMG is not in use";
+  const double e_coarse = rel(coarse.D, D), e_fine = rel(fine.D, D);
+  const double lw_coarse = rel(coarse.D_love_weber, D), lw_fine = rel(fine.D_love_weber, D);
+  std::printf("rtol 1e-4: D %.2e, Love–Weber %.2e; 1e-6: D %.2e, Love–Weber %.2e (its %d, %d)\n", e_coarse, lw_coarse,
+              e_fine, lw_fine, coarse.iterations[0], fine.iterations[0]);
+  // ×100 in the tolerance: ~×10⁴ in the energy form (≥ ×10³ asserted; the
+  // linear reactions fall ~×10², measured ×81 for Love–Weber), and at the finer
+  // tolerance the energy form is well ahead of the linear average.
+  EXPECT_LT(e_fine, 1e-3 * e_coarse);
+  EXPECT_LT(e_fine, 0.1 * lw_fine);
+  // And at the default tolerance, D_e to the 1e-10 that the parallel tests ask.
+  test::ScopedOption amg("-pc_type", "gamg");
+  EXPECT_LT(rel(run(p, 1.05, kN, kS).D, D), 1e-10);
+}
+
 }  // namespace
 }  // namespace linkfem

@@ -30,8 +30,10 @@ exe, packing, out = sys.argv[1:4]
 packing = os.path.abspath(packing)
 RATIO = 1.05
 # Iterations per load case, measured: GAMG took 25 with PETSc's default graph
-# threshold and 17 with LinkFEM's default 0.01 (src/fem/linear_solver.cpp).
-BASELINE = {"direct": 2, "gamg": 17}
+# threshold and 17 with LinkFEM's default 0.01 (src/fem/linear_solver.cpp) at a
+# relative residual of 1e-12; 13 at the homogenization's 1e-10 (energy form of
+# D_e, src/fem/linear_solver.hpp kHomogenizationRtol).
+BASELINE = {"direct": 2, "gamg": 13}
 # GMRES iterations per elastic quasi-static step with the default solver (field
 # split, GAMG on the particles), measured: 34. Before the affine predictor, 2-3
 # Newton iterations and 81-170 GMRES iterations per step.
