@@ -204,11 +204,16 @@ class QuasiStaticRunner : public AnalysisRunner {
     const std::string checkpoint = (out / "checkpoint.h5").string();
     long last_checkpoint = resume_step;
     std::unique_ptr<StepsCsv> csv;
+    StepResult peak, last;  // of the whole curve: a restart's summary counts the steps before it
     if (ctx.root) {
       // A restart in the same folder keeps the rows up to the checkpointed step.
       const auto before = read_steps_csv((out / "steps.csv").string(), resume_step);
       csv = std::make_unique<StepsCsv>((out / "steps.csv").string());
-      for (const auto& r : before) csv->write(r);
+      for (const auto& r : before) {
+        csv->write(r);
+        if (std::abs(r.S_load) > std::abs(peak.S_load)) peak = r;
+        last = r;
+      }
     }
     std::unique_ptr<VtkSeries> vtk;
     if (vtk_every_ >= 0) vtk = std::make_unique<VtkSeries>(ctx.model, ctx.output_dir, ctx.root);
@@ -221,7 +226,6 @@ class QuasiStaticRunner : public AnalysisRunner {
                   "damaged", "cut", "ctl");
       std::fflush(stdout);
     }
-    StepResult peak, last;
     long last_vtk = -1;
     auto on_step = [&](const StepResult& r) {
       if (ctx.root) {

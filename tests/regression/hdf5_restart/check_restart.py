@@ -72,7 +72,7 @@ def same_rows(a, b, tol=1e-10):
 for d in ("full", "stop"):
     shutil.rmtree(os.path.join(out, d), ignore_errors=True)
 t0 = time.time()
-run([exe, deck])
+full_log = run([exe, deck])
 full = rows(os.path.join(out, "full", "steps.csv"))
 n = len(full)
 ok = check("full run", n > 20, f"{n} steps in {time.time() - t0:.1f} s")
@@ -130,8 +130,12 @@ ok &= check("killed", p.returncode == -signal.SIGKILL, f"return code {p.returnco
 with h5py.File(checkpoint, "r") as f:
     k = int(f["progress"].attrs["step"][0])
 ok &= check("checkpoint readable after the kill", K < k <= K2, f"step {k} (killed at step {K2})")
-run([exe, deck, "-o", stop, "--restart", checkpoint])
+restart_log = run([exe, deck, "-o", stop, "--restart", checkpoint])
 worst, where = same_rows(rows(os.path.join(stop, "steps.csv")), full)
+# The summary of a restarted run is that of the whole curve, whose peak came
+# before the restart.
+peak_line = [next(l for l in log.splitlines() if l.startswith("peak:")) for log in (full_log, restart_log)]
+ok &= check("summary after the restart = full run's", peak_line[0] == peak_line[1], f"'{peak_line[1]}'")
 ok &= check("stop, restart, kill, restart = full run", worst <= 1e-10, f"max rel diff {worst:.1e} {where}")
 with h5py.File(os.path.join(stop, "results.h5"), "r") as f:
     dS = np.abs(f["macro/S"][:] - S).max() / np.abs(S).max() if f["macro/S"].shape == S.shape else float("inf")
