@@ -50,9 +50,9 @@ Model model_for(const CalibrateOptions& o, int k, double ratio, MPI_Comm comm) {
   src.radius = o.radius;
   src.cache_dir = o.cache_dir;
   src.threads = o.threads;
-  const Packing p = obtain_packing(src, comm);
+  const StudyPacking p = obtain_packing(src, comm);
   if (auto why = too_small_for_ratio(p, ratio)) throw InputError("calibrate: " + *why);
-  return build_model(elastic_model_input(p, ratio, 1.0, 1.0, "generated"), comm);
+  return build_model(elastic_model_input(p.packing, ratio, 1.0, 1.0, "generated"), comm);
 }
 
 /// (26) solved for k_S/k_N: the starting guess of the root find.

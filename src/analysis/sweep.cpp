@@ -177,7 +177,7 @@ SweepSummary run_sweep(const SweepOptions& opt, MPI_Comm comm) {
     const double tp = MPI_Wtime();
     bool generated = false;
     if (job.src.file.empty()) say("sweep: packing N=" + std::to_string(job.n) + " seed=" + std::to_string(job.seed));
-    Packing p;
+    StudyPacking p;
     try {
       p = obtain_packing(job.src, comm, &generated);
     } catch (const std::exception& e) {
@@ -191,7 +191,7 @@ SweepSummary run_sweep(const SweepOptions& opt, MPI_Comm comm) {
     }
     const double t_packing = MPI_Wtime() - tp;
     t_runs += t_packing;
-    const std::int64_t n = std::int64_t(p.size());
+    const std::int64_t n = p.n;
     for (double ratio : opt.ratios) {
       std::vector<double> todo;
       for (double a : opt.ksr)
@@ -211,7 +211,7 @@ SweepSummary run_sweep(const SweepOptions& opt, MPI_Comm comm) {
       const double tm = MPI_Wtime();
       Model model;
       try {
-        model = build_model(elastic_model_input(p, ratio, opt.kn, opt.kn * todo.front(), job.label), comm);
+        model = build_model(elastic_model_input(p.packing, ratio, opt.kn, opt.kn * todo.front(), job.label), comm);
       } catch (const InputError& e) {
         say(std::string("sweep: skipped ") + what + ": " + e.what());
         sum.skipped += long(todo.size());

@@ -32,10 +32,22 @@ struct PackingSource {
 /// File name of the cached packing of (n, seed, radius) inside the cache folder.
 std::string cached_packing_path(const std::string& cache_dir, std::int64_t n, std::uint64_t seed, double radius);
 
-/// Collective. The packing of `src`: read from `src.file`, else from the cache
-/// if present, else generated on rank 0 (and written to the cache) and read by
-/// all ranks. `generated` (may be null) is set when it had to be generated.
-Packing obtain_packing(const PackingSource& src, MPI_Comm comm, bool* generated = nullptr);
+/// A study's packing, held whole on rank 0 only: build_model deals it out to the
+/// ranks, so no other rank keeps a copy of size N. What every rank needs to
+/// know of it comes with it.
+struct StudyPacking {
+  Packing packing;                                ///< rank 0; empty on the others
+  std::int64_t n = 0;                             ///< particles (every rank)
+  double r_max = 0;                               ///< largest radius (every rank)
+  Eigen::Vector3d cell = Eigen::Vector3d::Zero();  ///< cell sides (every rank)
+};
+
+/// Collective. The packing of `src`, on rank 0: read from `src.file`, else from
+/// the cache if present, else generated (and written to the cache, and read
+/// back, so that a cached and a fresh run see the same numbers). `generated`
+/// (may be null) is set on every rank when it had to be generated. Any failure
+/// is thrown on every rank as an InputError.
+StudyPacking obtain_packing(const PackingSource& src, MPI_Comm comm, bool* generated = nullptr);
 
 /// Model input for elastic homogenization: links by the rule L ≤ 2·I_R·R
 /// (default facet area π R², (1)), material 1 = LinkElastic(kn, ks) (12)–(13).
@@ -43,7 +55,7 @@ ModelInput elastic_model_input(const Packing& p, double ratio, double kn, double
 
 /// Smallest cell side needed for I_R: the link search refuses 2·I_R·r_max ≥ min C.
 /// Returns an explanation when `p` is too small for `ratio`, else nullopt.
-std::optional<std::string> too_small_for_ratio(const Packing& p, double ratio);
+std::optional<std::string> too_small_for_ratio(const StudyPacking& p, double ratio);
 
 /// Replace the material of every link (and of every material slot) of `m` by
 /// LinkElastic(kn, ks). Valid because linear elastic links carry no history.
