@@ -21,8 +21,18 @@ candidate that cuts the most damaged links is counted, those links are set
 aside, and the search is repeated on the rest until no candidate qualifies;
 a second plane of the same family thus needs links of its own.
 
-usage: crack_planes.py RUN_DIR|links_NNNNNN.vtu (--packing FILE | --cell L [Ly Lz]) [--omega 0.9] [--json]
+usage: crack_planes.py RUN_DIR|links_NNNNNN.vtu|results.h5 [--packing FILE | --cell L [Ly Lz]]
+                       [--step K] [--omega 0.9] [--bands [MAX_INDEX]] [--json]
 RUN_DIR: an output folder of `Analysis quasistatic` (its last vtk/links_*.vtu is read).
+results.h5: the run's HDF5 results (docs/hdf5.md), step K (default: the last);
+the cell comes from the file.
+
+The plane search tries every damaged link's midpoint on every family: fine for
+cells of 10^3-10^4 particles. For larger ones, --bands instead measures how the
+damaged links' midpoints concentrate on each lattice family (h, k, l) with
+indices up to MAX_INDEX (default 2): R = |mean of exp(2 pi i phi(midpoint))|,
+1 when they all lie on planes of the family (one plane or its equally spaced
+copies), ~1/sqrt(n) when they are spread out. Linear in the links.
 """
 import argparse
 import itertools
@@ -54,6 +64,39 @@ def last_links_file(run_dir):
     if not files:
         raise FileNotFoundError(f"no vtk/links_*.vtu in {run_dir}")
     return os.path.join(vtk, files[-1])
+
+
+def read_links_h5(path, step=None):
+    """As read_links_vtu, from a results.h5 (docs/hdf5.md) at `step` (default:
+    the last), and the cell."""
+    import h5py
+    with h5py.File(path, "r") as f:
+        cell = np.array(f.attrs["cell"], dtype=float)
+        step = int(f.attrs["last_step"]) if step is None else step
+        x, index = f["nodes/x"][:], f["nodes/particle_index"][:]
+        ends, shift = f["links/particles"][:], f["links/shift"][:]
+        names = f["links"].attrs["history_names_1"]
+        names = (names.decode() if isinstance(names, bytes) else str(names)).split(",")
+        omega = f[f"steps/{step:06d}/history"][:, names.index("omega")]
+    row = np.empty(index.max() + 1, dtype=np.int64)
+    row[index] = np.arange(len(index))
+    a = x[row[ends[:, 0]]]
+    return a, x[row[ends[:, 1]]] + shift * cell - a, omega, cell, step
+
+
+def damage_bands(a, b, omega, cell, omega_min=0.9, max_index=2):
+    """Concentration of the damaged links' midpoints on each lattice family with
+    primitive indices |h|, |k|, |l| <= max_index (one sign): a list of
+    (R, family), largest R first (see the module text)."""
+    a, b, omega, cell = (np.asarray(v, dtype=float) for v in (a, b, omega, cell))
+    mid = (a + 0.5 * b)[omega > omega_min] / cell
+    out = []
+    for fam in itertools.product(range(-max_index, max_index + 1), repeat=3):
+        if not any(fam) or next(v for v in fam if v) < 0 or np.gcd.reduce([abs(v) for v in fam if v]) != 1:
+            continue
+        phase = np.exp(2j * np.pi * (mid @ np.array(fam)))
+        out.append((float(abs(phase.mean())) if len(mid) else 0.0, fam))
+    return sorted(out, reverse=True)
 
 
 def cell_of_packing(path):
@@ -112,16 +155,40 @@ def find_crack_planes(a, b, omega, cell, omega_min=0.9, coverage=0.5):
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("source", help="output folder of a quasi-static run, or a links_*.vtu")
-    g = ap.add_mutually_exclusive_group(required=True)
+    ap.add_argument("source", help="output folder of a quasi-static run, a links_*.vtu, or a results.h5")
+    g = ap.add_mutually_exclusive_group()
     g.add_argument("--packing", help="packing file with the '# cell' line")
     g.add_argument("--cell", type=float, nargs="+", help="cell edge length(s)")
+    ap.add_argument("--step", type=int, help="step of a results.h5 (default: the last)")
     ap.add_argument("--omega", type=float, default=0.9, help="damage above which a link counts (default 0.9)")
+    ap.add_argument("--bands", type=int, nargs="?", const=2, metavar="MAX_INDEX",
+                    help="report the damage concentration per lattice family instead of searching planes")
     ap.add_argument("--json", action="store_true")
     o = ap.parse_args(argv)
-    cell = cell_of_packing(o.packing) if o.packing else np.resize(np.array(o.cell), 3)
-    path = o.source if o.source.endswith(".vtu") else last_links_file(o.source)
-    planes = find_crack_planes(*read_links_vtu(path), cell, omega_min=o.omega)
+    if o.source.endswith(".h5"):
+        try:
+            a, b, omega, cell, step = read_links_h5(o.source, o.step)
+        except (OSError, KeyError, ValueError) as e:
+            sys.exit(f"crack_planes.py: {o.source}: not a LinkFEM results file with step "
+                     f"{o.step if o.step is not None else '(last)'} and links with omega ({e})")
+        path = f"{o.source} step {step}"
+    else:
+        if not (o.packing or o.cell):
+            ap.error("the cell is needed: --packing FILE or --cell L [Ly Lz]")
+        cell = cell_of_packing(o.packing) if o.packing else np.resize(np.array(o.cell), 3)
+        path = o.source if o.source.endswith(".vtu") else last_links_file(o.source)
+        a, b, omega = read_links_vtu(path)
+    if o.bands is not None:
+        bands = damage_bands(a, b, omega, cell, o.omega, o.bands)
+        n = int(np.count_nonzero(omega > o.omega))
+        if o.json:
+            print(json.dumps({"damaged_links": n, "bands": [{"family": f, "R": r} for r, f in bands]}, indent=1))
+        else:
+            print(f"{path}: {n} links with omega > {o.omega}; concentration R on lattice planes, highest first:")
+            for r, f in bands[:6]:
+                print(f"  ({f[0]:d} {f[1]:d} {f[2]:d}): R = {r:.3f}")
+        return 0
+    planes = find_crack_planes(a, b, omega, cell, omega_min=o.omega)
     if o.json:
         print(json.dumps({"crack_planes": len(planes), "planes": planes}, indent=1))
     else:

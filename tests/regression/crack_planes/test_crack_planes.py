@@ -104,5 +104,61 @@ class CrackPlanes(unittest.TestCase):
         self.assertEqual(len(self.count(broken)), 0)
 
 
+class DamageBands(unittest.TestCase):
+    """--bands: the concentration of damaged midpoints per lattice family."""
+
+    def bands(self, broken):
+        return cp.damage_bands(A, B, np.where(broken, 1.0, 0.3), CELL)
+
+    def test_inclined_plane_beyond_the_unit_indices(self):
+        # A (2 0 -1) plane is none of the 13 families of the plane search.
+        broken = cut_by((2, 0, -1), 0.3)
+        (r0, f0), (r1, _) = self.bands(broken)[:2]
+        self.assertEqual(f0, (2, 0, -1))
+        self.assertGreater(r0, 0.5)
+        self.assertGreater(r0, 2 * r1)
+
+    def test_face_plane(self):
+        (r0, f0), (r1, _) = self.bands(cut_by((0, 1, 0), 1.0))[:2]
+        self.assertEqual(f0, (0, 1, 0))
+        self.assertGreater(r0, 2 * r1)
+
+    def test_scattered_damage_concentrates_nowhere(self):
+        broken = scattered(0.3, 5)
+        r0 = self.bands(broken)[0][0]
+        self.assertLess(r0, 4 / np.sqrt(np.count_nonzero(broken)))
+
+    def test_families_are_primitive_with_one_sign(self):
+        fams = [f for _, f in self.bands(cut_by((1, 0, 0), 1.0))]
+        self.assertEqual(len(fams), len(set(fams)))
+        self.assertNotIn((2, 0, 0), fams)
+        self.assertNotIn((-1, 0, 0), fams)
+        # {-2..2}³ has 124 nonzero vectors, 26 of them all even (gcd 2): 98 primitive, 49 pairs ±.
+        self.assertEqual(len(fams), 49)
+
+    def test_reads_results_h5(self):
+        import tempfile
+        import h5py
+        cell = np.array([4.0, 5.0, 6.0])
+        x = np.array([[1.0, 1.0, 1.0], [3.5, 1.0, 1.0], [1.0, 4.5, 5.5]])
+        index = np.array([7, 2, 5])  # particle_index: rows are not in particle order
+        ends = np.array([[7, 2], [5, 7]])
+        shift = np.array([[-1, 0, 0], [0, -1, -1]])
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "results.h5")
+            with h5py.File(path, "w") as f:
+                f.attrs["cell"], f.attrs["last_step"] = cell, 3
+                f["nodes/x"], f["nodes/particle_index"] = x, index
+                f["links/particles"], f["links/shift"] = ends, shift
+                f["links"].attrs["history_names_1"] = np.bytes_("kappa,omega")
+                f["steps/000003/history"] = np.array([[1e-4, 0.25], [2e-4, 0.95]])
+            a, b, omega, c, step = cp.read_links_h5(path)
+        self.assertEqual(step, 3)
+        np.testing.assert_allclose(a, [[1, 1, 1], [1, 4.5, 5.5]])
+        np.testing.assert_allclose(b, [[3.5 - 4 - 1, 0, 0], [0, 1 - 5 - 4.5, 1 - 6 - 5.5]])
+        np.testing.assert_allclose(omega, [0.25, 0.95])
+        np.testing.assert_allclose(c, cell)
+
+
 if __name__ == "__main__":
     unittest.main()
