@@ -20,27 +20,15 @@ namespace {
 /// The affine state of unit Voigt strain k (the control node at E = e_k, the
 /// particles on the affine field of e_k): the start of load case k.
 void affine_guess(const Model& m, int k, Vec x) {
-  LF_PETSC(VecZeroEntries(x));
-  const Vec6 e = Vec6::Unit(k);
-  const PetscInt row = PetscInt(kDofsPerNode * m.control_node + k);
-  PetscInt lo, hi;
-  LF_PETSC(VecGetOwnershipRange(x, &lo, &hi));
-  if (row >= lo && row < hi) LF_PETSC(VecSetValue(x, row, 1.0, INSERT_VALUES));
-  LF_PETSC(VecAssemblyBegin(x));
-  LF_PETSC(VecAssemblyEnd(x));
-  add_affine_field(m, x, e);
+  set_unit_vector(x, PetscInt(kDofsPerNode * m.control_node + k));
+  add_affine_field(m, x, Vec6::Unit(k));
 }
 
 /// The right-hand side of load case k (E_k = 1, the other strains and the
 /// pinned translations 0): b = −K e_k on the free rows, the prescribed values on
 /// the others. xp is a work vector.
 void load_case_rhs(HomogenizationOperators& ops, PetscInt e0, int k, Vec xp, Vec b) {
-  LF_PETSC(VecZeroEntries(xp));
-  PetscInt lo, hi;
-  LF_PETSC(VecGetOwnershipRange(xp, &lo, &hi));
-  if (e0 + k >= lo && e0 + k < hi) LF_PETSC(VecSetValue(xp, e0 + k, 1.0, INSERT_VALUES));
-  LF_PETSC(VecAssemblyBegin(xp));
-  LF_PETSC(VecAssemblyEnd(xp));
+  set_unit_vector(xp, e0 + k);
   prescribed_rhs_from_product(ops.strain_coupling(k), xp, ops.constraints(), b);  // K xp = K e_k
 }
 

@@ -32,6 +32,15 @@ void prescribed_rhs(Mat K, Vec xbar, const Constraints& c, Vec b) {
   prescribed_rhs_from_product(b, xbar, c, b);
 }
 
+void set_unit_vector(Vec v, PetscInt row) {
+  LF_PETSC(VecZeroEntries(v));
+  PetscInt lo, hi;
+  LF_PETSC(VecGetOwnershipRange(v, &lo, &hi));
+  if (row >= lo && row < hi) LF_PETSC(VecSetValue(v, row, 1.0, INSERT_VALUES));
+  LF_PETSC(VecAssemblyBegin(v));
+  LF_PETSC(VecAssemblyEnd(v));
+}
+
 void prescribed_rhs_from_product(Vec k_xbar, Vec xbar, const Constraints& c, Vec b) {
   if (k_xbar != b) LF_PETSC(VecCopy(k_xbar, b));
   LF_PETSC(VecScale(b, -1.0));

@@ -20,6 +20,9 @@ struct Constraints {
 /// components (indices 0..5 into {Ex, Ey, Ez, Eyz, Ezx, Exy}), this rank's part.
 Constraints make_constraints(const Model& m, const std::vector<int>& prescribed_strains, Mat K);
 
+/// v = e_row, the unit vector of global row `row`. Collective.
+void set_unit_vector(Vec v, PetscInt row);
+
 /// Right-hand side for prescribed values x̄ (zero elsewhere): b = −K x̄ on the
 /// free rows, diagonal·x̄ on the prescribed ones (matching constrained_copy).
 void prescribed_rhs(Mat K, Vec xbar, const Constraints& c, Vec b);

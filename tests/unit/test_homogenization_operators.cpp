@@ -93,12 +93,7 @@ TEST(HomogenizationOperators, EqualTheMatricesTheyReplace) {
   for (int k = 0; k < 6; ++k) {
     PetscVec e;
     LF_PETSC(VecDuplicate(x, e.out()));
-    LF_PETSC(VecZeroEntries(e));
-    PetscInt lo, hi;
-    LF_PETSC(VecGetOwnershipRange(e, &lo, &hi));
-    if (e0 + k >= lo && e0 + k < hi) LF_PETSC(VecSetValue(e, e0 + k, 1.0, INSERT_VALUES));
-    LF_PETSC(VecAssemblyBegin(e));
-    LF_PETSC(VecAssemblyEnd(e));
+    set_unit_vector(e, e0 + k);
     LF_PETSC(MatMult(d.K, e, y_direct));
     EXPECT_EQ(relative_difference(ops.strain_coupling(k), y_direct), 0.0) << "column " << k;
   }
