@@ -98,5 +98,6 @@ install(FILES ${PROJECT_BINARY_DIR}/LinkFEMConfig.cmake ${PROJECT_BINARY_DIR}/Li
 
 # Benchmarks' helpers (not part of the library).
 find_package(Threads REQUIRED)
+target_link_libraries(linkfem PRIVATE Threads::Threads)  # util/triad.cpp (not exported: plug-ins do not need it)
 add_executable(linkfem_stream bench/stream.cpp)
-target_link_libraries(linkfem_stream PRIVATE Threads::Threads)
+target_link_libraries(linkfem_stream PRIVATE linkfem Threads::Threads)

@@ -6,12 +6,14 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "analysis/hardware_bound.hpp"
 #include "analysis/homogenization_operators.hpp"
 #include "elements/particle_link.hpp"
 #include "fem/affine_field.hpp"
 #include "fem/assembler.hpp"
 #include "fem/linear_solver.hpp"
 #include "fem/nonfinite.hpp"
+#include "util/memory_usage.hpp"
 
 namespace linkfem {
 
@@ -178,6 +180,21 @@ HomogenizationResult homogenize(const Model& model, HomogenizationOperators& ops
     check_stress_column(res.D, k, "energy form");
   }
   lap("stress_recovery");
+
+  // Against the machine's bandwidth, measured now (analysis/hardware_bound.hpp).
+  PetscBool bound = PETSC_FALSE;
+  LF_PETSC(PetscOptionsGetBool(nullptr, nullptr, "-linkfem_hardware_bound", &bound, nullptr));
+  if (bound) {
+    // The run's peak memory, before the triad's arrays could raise it.
+    const PeakMemory mem = peak_memory(model.comm);
+    res.memory = {{"peak_rss_max_rank", mem.max_rank_mb}, {"peak_rss_sum", mem.sum_mb}, {"ranks", mem.ranks}};
+    Mat P;
+    LF_PETSC(KSPGetOperators(ksp, nullptr, &P));
+    double its = 0;
+    for (int k : res.iterations) its += k;
+    res.hardware = measure_hardware_bound(model, P, res.timings, its, res.matrix_nonzeros);
+    lap("hardware_bound");
+  }
 
   // Counting needs a sparse LDLᵀ factorisation (O(N²) in 3D): on by default for small cells.
   PetscBool count = model.n_nodes() * kDofsPerNode <= 3000 ? PETSC_TRUE : PETSC_FALSE;

@@ -30,6 +30,9 @@ struct HomogenizationResult {
   /// Peak resident memory (MiB): "peak_rss_max_rank", "peak_rss_sum", "ranks";
   /// filled by the analysis at the end of the run.
   std::map<std::string, double> memory;
+  /// With -linkfem_hardware_bound: the phases against the memory bandwidth
+  /// measured in the same run (analysis/hardware_bound.hpp); else empty.
+  std::map<std::string, double> hardware;
 };
 
 /// Collective. Throws std::runtime_error if a solve does not converge.

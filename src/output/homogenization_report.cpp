@@ -55,6 +55,11 @@ void write_homogenization_json(const std::string& path, const Model& m, const Ho
   j.begin_object("memory");
   for (const auto& [what, mb] : r.memory) j.value(what, mb);
   j.end_object();
+  if (!r.hardware.empty()) {
+    j.begin_object("hardware");
+    for (const auto& [what, v] : r.hardware) j.value(what, v);
+    j.end_object();
+  }
   j.end_object();
   write_file_atomic(path, j.str());
 }
@@ -119,6 +124,16 @@ std::string homogenization_summary(const Model& m, const ModelInput& in, const H
   if (r.memory.count("setup_peak_rss_max_rank")) {
     std::snprintf(buf, sizeof buf, "  after set-up   %.1f MiB on the largest rank, %.1f MiB on all\n",
                   r.memory.at("setup_peak_rss_max_rank"), r.memory.at("setup_peak_rss_sum"));
+    o << buf;
+  }
+  if (!r.hardware.empty()) {
+    const auto& h = r.hardware;
+    std::snprintf(buf, sizeof buf,
+                  "  hardware bound triad %.1f GB/s (measured now); SpMV of P %.3g ms = %.2f of the bound; "
+                  "assembly %.2f of it; six solves = %.0f SpMV (%.1f per CG iteration), solver set-up = %.0f SpMV\n",
+                  h.at("triad_GBps"), 1e3 * h.at("spmv_s"), h.at("spmv_fraction_of_bound"),
+                  h.at("assembly_fraction_of_bound"), h.at("solve_in_spmv"), h.at("spmv_per_iteration"),
+                  h.at("solver_setup_in_spmv"));
     o << buf;
   }
   return o.str();
