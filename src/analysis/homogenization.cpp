@@ -67,6 +67,12 @@ HomogenizationResult homogenize(const Model& model, const std::function<void(con
 
 HomogenizationResult homogenize(const Model& model, HomogenizationOperators& ops,
                                 const std::function<void(const std::string&)>& progress) {
+  // The options read first, so that a malformed value stops the run before its work.
+  // Counting needs a sparse LDLᵀ factorisation (O(N²) in 3D): on by default for small cells.
+  PetscBool count = model.n_nodes() * kDofsPerNode <= 3000 ? PETSC_TRUE : PETSC_FALSE;
+  LF_PETSC(PetscOptionsGetBool(nullptr, nullptr, "-linkfem_count_modes", &count, nullptr));
+  PetscBool bound = PETSC_FALSE;
+  LF_PETSC(PetscOptionsGetBool(nullptr, nullptr, "-linkfem_hardware_bound", &bound, nullptr));
   HomogenizationResult res;
   auto tic = MPI_Wtime();
   const double t_begin = tic;
@@ -182,8 +188,6 @@ HomogenizationResult homogenize(const Model& model, HomogenizationOperators& ops
   lap("stress_recovery");
 
   // Against the machine's bandwidth, measured now (analysis/hardware_bound.hpp).
-  PetscBool bound = PETSC_FALSE;
-  LF_PETSC(PetscOptionsGetBool(nullptr, nullptr, "-linkfem_hardware_bound", &bound, nullptr));
   if (bound) {
     // The run's peak memory, before the triad's arrays could raise it.
     const PeakMemory mem = peak_memory(model.comm);
@@ -196,9 +200,6 @@ HomogenizationResult homogenize(const Model& model, HomogenizationOperators& ops
     lap("hardware_bound");
   }
 
-  // Counting needs a sparse LDLᵀ factorisation (O(N²) in 3D): on by default for small cells.
-  PetscBool count = model.n_nodes() * kDofsPerNode <= 3000 ? PETSC_TRUE : PETSC_FALSE;
-  LF_PETSC(PetscOptionsGetBool(nullptr, nullptr, "-linkfem_count_modes", &count, nullptr));
   if (count) {
     res.zero_energy_modes = count_zero_energy_modes(ops.constrained_copy());
     if (res.zero_energy_modes > 0) res.mechanism_particles = mechanism_particles(model, ksp, cons, 100);
