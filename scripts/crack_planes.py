@@ -73,15 +73,12 @@ def read_links_h5(path, step=None):
     with h5py.File(path, "r") as f:
         cell = np.array(f.attrs["cell"], dtype=float)
         step = int(f.attrs["last_step"]) if step is None else step
-        x, index = f["nodes/x"][:], f["nodes/particle_index"][:]
-        ends, shift = f["links/particles"][:], f["links/shift"][:]
+        x, ends, shift = f["nodes/x"][:], f["links/nodes"][:], f["links/shift"][:]  # ends: rows of nodes
         names = f["links"].attrs["history_names_1"]
         names = (names.decode() if isinstance(names, bytes) else str(names)).split(",")
         omega = f[f"steps/{step:06d}/history"][:, names.index("omega")]
-    row = np.empty(index.max() + 1, dtype=np.int64)
-    row[index] = np.arange(len(index))
-    a = x[row[ends[:, 0]]]
-    return a, x[row[ends[:, 1]]] + shift * cell - a, omega, cell, step
+    a = x[ends[:, 0]]
+    return a, x[ends[:, 1]] + shift * cell - a, omega, cell, step
 
 
 def damage_bands(a, b, omega, cell, omega_min=0.9, max_index=2):

@@ -141,15 +141,14 @@ class DamageBands(unittest.TestCase):
         import h5py
         cell = np.array([4.0, 5.0, 6.0])
         x = np.array([[1.0, 1.0, 1.0], [3.5, 1.0, 1.0], [1.0, 4.5, 5.5]])
-        index = np.array([7, 2, 5])  # particle_index: rows are not in particle order
-        ends = np.array([[7, 2], [5, 7]])
+        ends = np.array([[0, 1], [2, 0]])  # links/nodes: rows of nodes/x
         shift = np.array([[-1, 0, 0], [0, -1, -1]])
         with tempfile.TemporaryDirectory() as d:
             path = os.path.join(d, "results.h5")
             with h5py.File(path, "w") as f:
                 f.attrs["cell"], f.attrs["last_step"] = cell, 3
-                f["nodes/x"], f["nodes/particle_index"] = x, index
-                f["links/particles"], f["links/shift"] = ends, shift
+                f["nodes/x"] = x
+                f["links/nodes"], f["links/shift"] = ends, shift
                 f["links"].attrs["history_names_1"] = np.bytes_("kappa,omega")
                 f["steps/000003/history"] = np.array([[1e-4, 0.25], [2e-4, 0.95]])
             a, b, omega, c, step = cp.read_links_h5(path)
