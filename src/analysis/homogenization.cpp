@@ -34,16 +34,6 @@ void load_case_rhs(HomogenizationOperators& ops, PetscInt e0, int k, Vec xp, Vec
   prescribed_rhs_from_product(ops.strain_coupling(k), xp, ops.constraints(), b);  // K xp = K e_k
 }
 
-/// Zeroes v on the prescribed rows.
-void zero_rows(Vec v, const Constraints& c) {
-  PetscInt lo, hi;
-  LF_PETSC(VecGetOwnershipRange(v, &lo, &hi));
-  PetscScalar* a;
-  LF_PETSC(VecGetArray(v, &a));
-  for (PetscInt row : c.rows) a[row - lo] = 0;
-  LF_PETSC(VecRestoreArray(v, &a));
-}
-
 /// "load case 4 (ε_yz = 1)", for messages.
 std::string load_case_name(int k) {
   return "load case " + std::to_string(k + 1) + " (ε_" + voigt_name(k) + " = 1)";
@@ -177,7 +167,7 @@ HomogenizationResult homogenize(const Model& model, HomogenizationOperators& ops
     load_case_rhs(ops, e0, k, xp, b);
     LF_PETSC(MatMult(ops.operator_matrix(), xs[k], r));
     LF_PETSC(VecAYPX(r, -1.0, b));
-    zero_rows(r, cons);
+    zero_prescribed_rows(r, cons);
     for (int i = 0; i < 6; ++i) {
       PetscScalar xr = 0;
       LF_PETSC(VecDot(xs[i], r, &xr));

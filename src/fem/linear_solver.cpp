@@ -41,6 +41,15 @@ void set_unit_vector(Vec v, PetscInt row) {
   LF_PETSC(VecAssemblyEnd(v));
 }
 
+void zero_prescribed_rows(Vec v, const Constraints& c) {
+  PetscInt lo, hi;
+  LF_PETSC(VecGetOwnershipRange(v, &lo, &hi));
+  PetscScalar* a;
+  LF_PETSC(VecGetArray(v, &a));
+  for (PetscInt row : c.rows) a[row - lo] = 0;
+  LF_PETSC(VecRestoreArray(v, &a));
+}
+
 void prescribed_rhs_from_product(Vec k_xbar, Vec xbar, const Constraints& c, Vec b) {
   if (k_xbar != b) LF_PETSC(VecCopy(k_xbar, b));
   LF_PETSC(VecScale(b, -1.0));
@@ -338,12 +347,12 @@ std::vector<Index> mechanism_particles(const Model& m, KSP ksp, const Constraint
   LF_PETSC(PetscRandomSeed(rnd));
   LF_PETSC(VecSetRandom(r, rnd));
   LF_PETSC(PetscRandomDestroy(&rnd));
+  zero_prescribed_rows(r, c);
   PetscInt lo, hi;
   LF_PETSC(VecGetOwnershipRange(r, &lo, &hi));
   {
     PetscScalar* a;
     LF_PETSC(VecGetArray(r, &a));
-    for (PetscInt row : c.rows) a[row - lo] = 0;
     for (PetscInt i = std::max<PetscInt>(lo, PetscInt(kDofsPerNode * m.control_node)); i < hi; ++i) a[i - lo] = 0;
     LF_PETSC(VecRestoreArray(r, &a));
   }

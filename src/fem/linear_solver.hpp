@@ -23,6 +23,9 @@ Constraints make_constraints(const Model& m, const std::vector<int>& prescribed_
 /// v = e_row, the unit vector of global row `row`. Collective.
 void set_unit_vector(Vec v, PetscInt row);
 
+/// Zeroes v on the prescribed rows of c (this rank's).
+void zero_prescribed_rows(Vec v, const Constraints& c);
+
 /// Right-hand side for prescribed values x̄ (zero elsewhere): b = −K x̄ on the
 /// free rows, diagonal·x̄ on the prescribed ones (matching constrained_copy).
 void prescribed_rhs(Mat K, Vec xbar, const Constraints& c, Vec b);
