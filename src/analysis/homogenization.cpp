@@ -177,23 +177,23 @@ HomogenizationResult homogenize(const Model& model, HomogenizationOperators& ops
   }
   lap("stress_recovery");
 
+  if (count) {
+    res.zero_energy_modes = count_zero_energy_modes(ops.constrained_copy());
+    if (res.zero_energy_modes > 0) res.mechanism_particles = mechanism_particles(model, ksp, cons, 100);
+    lap("mode_count");
+  }
+  // The run's peak memory: here, before the hardware bound's arrays could raise it.
+  const PeakMemory mem = peak_memory(model.comm);
+  res.memory = {{"peak_rss_max_rank", mem.max_rank_mb}, {"peak_rss_sum", mem.sum_mb}, {"ranks", mem.ranks}};
+
   // Against the machine's bandwidth, measured now (analysis/hardware_bound.hpp).
   if (bound) {
-    // The run's peak memory, before the triad's arrays could raise it.
-    const PeakMemory mem = peak_memory(model.comm);
-    res.memory = {{"peak_rss_max_rank", mem.max_rank_mb}, {"peak_rss_sum", mem.sum_mb}, {"ranks", mem.ranks}};
     Mat P;
     LF_PETSC(KSPGetOperators(ksp, nullptr, &P));
     double its = 0;
     for (int k : res.iterations) its += k;
     res.hardware = measure_hardware_bound(model, P, res.timings, its, res.matrix_nonzeros);
     lap("hardware_bound");
-  }
-
-  if (count) {
-    res.zero_energy_modes = count_zero_energy_modes(ops.constrained_copy());
-    if (res.zero_energy_modes > 0) res.mechanism_particles = mechanism_particles(model, ksp, cons, 100);
-    lap("mode_count");
   }
   res.constants = elastic_constants(0.5 * (res.D + res.D.transpose()));
   return res;

@@ -27,8 +27,9 @@ struct HomogenizationResult {
   double matrix_mallocs = 0;          ///< mallocs during assembly: 0 = exact preallocation
   std::string solver;
   std::map<std::string, double> timings;
-  /// Peak resident memory (MiB): "peak_rss_max_rank", "peak_rss_sum", "ranks";
-  /// filled by the analysis at the end of the run.
+  /// Peak resident memory (MiB): "peak_rss_max_rank", "peak_rss_sum", "ranks"
+  /// at the end of homogenize() (before any hardware-bound measurement); the
+  /// analysis adds its set-up's peak.
   std::map<std::string, double> memory;
   /// With -linkfem_hardware_bound: the phases against the memory bandwidth
   /// measured in the same run (analysis/hardware_bound.hpp); else empty.

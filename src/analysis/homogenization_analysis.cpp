@@ -7,7 +7,6 @@
 #include "model/model_input.hpp"
 #include "output/homogenization_report.hpp"
 #include "registry/analysis_registry.hpp"
-#include "util/memory_usage.hpp"
 
 namespace linkfem {
 
@@ -23,10 +22,6 @@ class HomogenizationRunner : public AnalysisRunner {
     };
     HomogenizationResult res = homogenize(ctx.model, progress);
     for (const auto& [k, v] : ctx.timings) res.timings[k] = v;
-    if (res.memory.empty()) {  // else taken before the hardware-bound measurement
-      const PeakMemory mem = peak_memory(ctx.model.comm);
-      res.memory = {{"peak_rss_max_rank", mem.max_rank_mb}, {"peak_rss_sum", mem.sum_mb}, {"ranks", mem.ranks}};
-    }
     for (const auto& [k, v] : ctx.memory) res.memory[k] = v;
     const double t0 = MPI_Wtime();
     if (ctx.root) {
