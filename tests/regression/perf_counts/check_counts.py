@@ -43,6 +43,13 @@ QS_ELASTIC_STEPS = 4  # the first link reaches eps0 = 1e-4 after step 5 at 2e-5 
 # Newton and 2 550 GMRES iterations (one step cut on its extrapolation error).
 IMPLEX_STEPS, IMPLEX_BASELINE = 40, {"snes_its": 68, "ksp_its": 2550}
 
+
+
+def limit(baseline):
+    """The most a count may reach: its baseline + 20 %, rounded up."""
+    return int(baseline * 1.2 + 0.999)
+
+
 os.makedirs(out, exist_ok=True)
 deck = os.path.join(out, "counts.in")
 with open(deck, "w") as f:
@@ -83,10 +90,9 @@ for name, opts in (("direct", ()), ("gamg", ("-pc_type", "gamg"))):
     if j["n_rattlers"] != 0:
         failures.append(f"{name}: the pattern count assumes no rattlers, got {j['n_rattlers']}")
     its = max(j["iterations"])
-    limit = int(BASELINE[name] * 1.2 + 0.999)
-    print(f"{name}: iterations {j['iterations']} (limit {limit}), nonzeros {j['matrix_nonzeros']:.0f} "
+    print(f"{name}: iterations {j['iterations']} (limit {limit(BASELINE[name])}), nonzeros {j['matrix_nonzeros']:.0f} "
           f"(expected {expected_nnz}), mallocs {j['matrix_mallocs']:.0f}")
-    if its > limit:
+    if its > limit(BASELINE[name]):
         failures.append(f"{name}: {its} iterations per load case, baseline {BASELINE[name]} (+20 %)")
     if j["matrix_mallocs"] != 0:
         failures.append(f"{name}: {j['matrix_mallocs']} mallocs during assembly (preallocation not exact)")
@@ -111,9 +117,8 @@ subprocess.run([exe, qdeck, "-linkfem_stop_after_step", str(QS_ELASTIC_STEPS)], 
                stdout=subprocess.DEVNULL)
 with open(os.path.join(out, "qs", "steps.csv")) as f:
     steps = list(csv.DictReader(f))
-limit = int(QS_BASELINE * 1.2 + 0.999)
 print("quasistatic: Newton its " + str([int(r["snes_its"]) for r in steps]) +
-      ", GMRES its " + str([int(r["ksp_its"]) for r in steps]) + f" (limit {limit})")
+      ", GMRES its " + str([int(r["ksp_its"]) for r in steps]) + f" (limit {limit(QS_BASELINE)})")
 if len(steps) != QS_ELASTIC_STEPS:
     failures.append(f"quasistatic: {len(steps)} steps, asked for {QS_ELASTIC_STEPS}")
 for r in steps:
@@ -121,7 +126,7 @@ for r in steps:
         failures.append(f"quasistatic: step {r['step']} damaged links; the check needs elastic steps")
     if int(r["snes_its"]) != 1:
         failures.append(f"quasistatic: step {r['step']} took {r['snes_its']} Newton iterations, an elastic step needs 1")
-    if int(r["ksp_its"]) > limit:
+    if int(r["ksp_its"]) > limit(QS_BASELINE):
         failures.append(f"quasistatic: step {r['step']} took {r['ksp_its']} GMRES iterations, baseline {QS_BASELINE}")
 
 # IMPL-EX through the peak: the work in all, and that the peak was passed.
@@ -131,15 +136,15 @@ subprocess.run([exe, ideck, "-linkfem_stop_after_step", str(IMPLEX_STEPS)], chec
 with open(os.path.join(out, "implex", "steps.csv")) as f:
     steps = list(csv.DictReader(f))
 s_load = [float(r["S_load"]) for r in steps]
+work = {k: sum(int(r[k]) for r in steps) for k in IMPLEX_BASELINE}
 print(f"implex: {len(steps)} steps, end {s_load[-1] / max(s_load):.3f} of the peak, " +
-      ", ".join(f"{k} {sum(int(r[k]) for r in steps)} (limit {int(b * 1.2 + 0.999)})"
-                for k, b in IMPLEX_BASELINE.items()))
+      ", ".join(f"{k} {work[k]} (limit {limit(b)})" for k, b in IMPLEX_BASELINE.items()))
 if len(steps) != IMPLEX_STEPS or s_load[-1] > 0.5 * max(s_load):
     failures.append(f"implex: {len(steps)} steps ending at {s_load[-1] / max(s_load):.3f} of the peak; "
                     f"expected {IMPLEX_STEPS} steps past the peak")
 for k, b in IMPLEX_BASELINE.items():
-    if sum(int(r[k]) for r in steps) > int(b * 1.2 + 0.999):
-        failures.append(f"implex: {sum(int(r[k]) for r in steps)} {k} in {IMPLEX_STEPS} steps, baseline {b} (+20 %)")
+    if work[k] > limit(b):
+        failures.append(f"implex: {work[k]} {k} in {IMPLEX_STEPS} steps, baseline {b} (+20 %)")
 if failures:
     print("\n".join("FAIL: " + f for f in failures))
     sys.exit(1)
