@@ -40,6 +40,9 @@ class LinkDamagePlastic : public LinkMaterial {
                 TangentKind kind, Vec3& sigma, Mat3& tangent) const override;
   Mat3 elastic_stiffness() const override;
 
+  double damage(const double* h) const override { return h[kOmega]; }
+  Vec3 inelastic_strain(const double* h) const override { return Vec3(0.0, h[kEpsSp1], h[kEpsSp2]); }
+
   /// IMPL-EX: the damage of the extrapolated κ̃ on the secant (1 − ω(κ̃) H(ε_N)) k_N
   /// and shear k_S (ε_S − ε̃_Sp) about the extrapolated plastic strain; trial as
   /// evaluate(). The tangent diag((1 − ω̃ H) k_N, k_S, k_S) is exact for that σ.

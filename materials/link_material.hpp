@@ -55,6 +55,16 @@ class LinkMaterial {
   /// only for materials without history).
   virtual bool supports_extrapolation() const { return history_size() == 0; }
 
+  /// What the analyses and writers read from a link's history, never by the
+  /// history's names: the scalar damage ω ∈ [0, 1] (0: intact; default 0), the
+  /// inelastic strain in the local frame {N, S1, S2} that the recoverable
+  /// energy ½ σ·(ε − ε_in) leaves out (default zero), and whether the link
+  /// carries no more tension (default ω > kBrokenDamage).
+  virtual double damage(const double* history) const { return 0.0; }
+  virtual Vec3 inelastic_strain(const double* history) const { return Vec3::Zero(); }
+  virtual bool broken(const double* history) const { return damage(history) > kBrokenDamage; }
+  static constexpr double kBrokenDamage = 0.99;
+
   /// Elastic stiffness D = diag(k_N, k_S, k_S) (12)–(13), or its analogue.
   virtual Mat3 elastic_stiffness() const = 0;
 

@@ -16,14 +16,6 @@ namespace linkfem {
 
 namespace {
 
-/// Index of a named history variable of a material, or -1.
-int slot_of(const LinkMaterial& m, const std::string& name) {
-  const auto names = m.history_names();
-  for (size_t i = 0; i < names.size(); ++i)
-    if (names[i] == name) return int(i);
-  return -1;
-}
-
 bool is_power_of_two_multiple(double lambda, double unit) {
   const double q = lambda / unit;
   return std::abs(q - std::round(q)) < 1e-9;
@@ -357,15 +349,12 @@ StepResult QuasiStaticSolver::evaluate_state(Vec u) {
   double acc[3] = {0, 0, 0};  // stored energy, damaged, broken
   assembler_->for_each_link(u, [&](const LinkState& ls) {
     const auto& pl = ls.link->element->link();
+    const LinkMaterial& m = *ls.link->material;
     const double* h = history_.trial(ls.index);
-    const int kOm = slot_of(*ls.link->material, "omega");
-    const int kS1 = slot_of(*ls.link->material, "eps_sp1"), kS2 = slot_of(*ls.link->material, "eps_sp2");
-    Vec3 el = ls.strain;
-    if (kS1 >= 0) el[1] -= h[kS1];
-    if (kS2 >= 0) el[2] -= h[kS2];
-    acc[0] += 0.5 * pl.area() * pl.length() * ls.stress.dot(el);
-    if (kOm >= 0 && h[kOm] > 0) acc[1] += 1;
-    if (kOm >= 0 && h[kOm] > 0.99) acc[2] += 1;
+    const Vec3 elastic = ls.strain - m.inelastic_strain(h);
+    acc[0] += 0.5 * pl.area() * pl.length() * ls.stress.dot(elastic);
+    if (m.damage(h) > 0) acc[1] += 1;
+    if (m.broken(h)) acc[2] += 1;
   });
   MPI_Allreduce(MPI_IN_PLACE, acc, 3, MPI_DOUBLE, MPI_SUM, model_.comm);
   r.w_stored = acc[0] / model_.volume;

@@ -50,6 +50,11 @@ class MohrCoulombDamage : public linkfem::LinkMaterial {
 
   Mat3 elastic_stiffness() const override { return Vec3(kn_, ks_, ks_).asDiagonal(); }
 
+  /// What LinkFEM's analyses and writers read of the history (damage counts,
+  /// dissipation control, the separated end; the recoverable energy).
+  double damage(const double* h) const override { return h[1]; }
+  Vec3 inelastic_strain(const double* h) const override { return Vec3(0.0, h[2], h[3]); }
+
   bool evaluate(const Vec3& eps, const double* committed, double* trial, const linkfem::LinkInfo&,
                 linkfem::TangentKind kind, Vec3& sigma, Mat3& tangent) const override {
     auto reject = [&] {  // inadmissible: LinkFEM cuts the step
