@@ -51,7 +51,7 @@ target_link_libraries(lf_packing PUBLIC lf_util)
 # the compiler inlines it instead of guarding every call for negative input.
 target_compile_options(lf_packing PRIVATE -fno-math-errno)
 linkfem_room(lf_core src/registry/*.cpp src/model/*.cpp src/fem/*.cpp src/analysis/*.cpp
-             src/output/*.cpp src/app/*.cpp elements/*.cpp materials/*.cpp)
+             src/output/*.cpp src/results/*.cpp src/app/*.cpp elements/*.cpp materials/*.cpp)
 target_link_libraries(lf_core PUBLIC lf_util lf_packing)
 
 add_library(linkfem SHARED $<TARGET_OBJECTS:lf_util> $<TARGET_OBJECTS:lf_packing> $<TARGET_OBJECTS:lf_core>)

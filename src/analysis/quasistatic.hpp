@@ -21,6 +21,7 @@
 #include "analysis/load_frame.hpp"
 #include "fem/assembler.hpp"
 #include "fem/history.hpp"
+#include "results/step_result.hpp"
 #include "util/error.hpp"
 
 namespace linkfem {
@@ -87,28 +88,6 @@ struct QuasiStaticSettings {
   /// Ignored by IMPL-EX, which always drives the strain.
   bool dissipation_after_peak = true;
   double stabilization = 1e-8;  ///< see stabilised_copy()
-};
-
-/// What is known after a committed step. Energies are per unit cell volume.
-struct StepResult {
-  long step = 0;
-  int segment = 0;
-  Vec6 E = Vec6::Zero();  ///< global macroscopic strain (Voigt, engineering shear)
-  Vec6 S = Vec6::Zero();  ///< global macroscopic stress (reactions on E / V)
-  Vec6 S_frame = Vec6::Zero();  ///< Rᵀ S, stress in the load frame
-  double E_load = 0, S_load = 0;  ///< driven component in the load frame
-  double w_ext = 0;      ///< ∫ S·dE (trapezoidal in the steps)
-  double w_stored = 0;   ///< recoverable energy Σ ½ A L (σ_N ε_N + σ_S·(ε_S − ε_Sp)) / V
-  double dissipated = 0; ///< w_ext − w_stored
-  long n_damaged = 0;    ///< links with ω > 0
-  long n_broken = 0;     ///< links with ω > 0.99
-  int snes_its = 0, ksp_its = 0;
-  int cuts = 0;          ///< rejected attempts before this step was accepted
-  double increment = 0;  ///< applied increment of the driven value (or |ΔE|)
-  std::string reason;    ///< SNES converged reason
-  bool dissipation_control = false;  ///< this step was controlled by its dissipation
-  /// IMPL-EX: the extrapolation error of this step (see implex_tolerance); 0 implicitly.
-  double implex_error = 0;
 };
 
 /// Separated: a loading segment could not go on, but its driven stress had

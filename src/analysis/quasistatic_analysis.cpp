@@ -11,7 +11,9 @@
 #include <memory>
 
 #include "analysis/quasistatic.hpp"
+#include "analysis/quasistatic_checkpoint.hpp"
 #include "analysis/quasistatic_load.hpp"
+#include "analysis/quasistatic_solution.hpp"
 #include "fem/linear_solver.hpp"
 #include "model/model.hpp"
 #include "model/model_input.hpp"
@@ -100,35 +102,6 @@ std::string string_option(const char* name) {
   return set ? value : "";
 }
 
-/// The rows of an earlier steps.csv up to `last_step`, read back as StepResults
-/// (every column is printed with fewer digits than a double holds, so writing
-/// them again gives the same text). Empty when there is no such file.
-std::vector<StepResult> read_steps_csv(const std::string& path, long last_step) {
-  std::vector<StepResult> rows;
-  std::FILE* f = std::fopen(path.c_str(), "r");
-  if (!f) return rows;
-  char line[4096];
-  if (!std::fgets(line, sizeof line, f)) line[0] = 0;  // the header
-  while (std::fgets(line, sizeof line, f)) {
-    StepResult r;
-    double v[12];
-    char control[32] = "";
-    const int n = std::sscanf(
-        line,
-        "%ld,%d,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%ld,%ld,%d,%d,%d,%lf,%31[^,\n],%lf",
-        &r.step, &r.segment, &v[0], &v[1], &v[2], &v[3], &v[4], &v[5], &v[6], &v[7], &v[8], &v[9], &v[10], &v[11],
-        &r.E_load, &r.S_load, &r.w_ext, &r.w_stored, &r.dissipated, &r.n_damaged, &r.n_broken, &r.snes_its,
-        &r.ksp_its, &r.cuts, &r.increment, control, &r.implex_error);
-    // (26 fields: a table written before the implex_error column.)
-    if (n < 26 || r.step > last_step) break;
-    for (int i = 0; i < 6; ++i) r.E[i] = v[i], r.S[i] = v[6 + i];
-    r.dissipation_control = std::string(control) == "dissipation";
-    rows.push_back(r);
-  }
-  std::fclose(f);
-  return rows;
-}
-
 /// Thrown from on_step to end the run after the step that -linkfem_stop_after_step names.
 struct StopRequested {};
 
@@ -187,7 +160,7 @@ class QuasiStaticRunner : public AnalysisRunner {
     if (!restart.empty()) {
       // A particle or link the checkpoint lacks is seen by its owner only.
       Checkpoint c;
-      agree_on_input_errors(ctx.model.comm, [&] { c = read_checkpoint(restart, ctx.model, solver); });
+      agree_on_input_errors(ctx.model.comm, [&] { c = read_checkpoint(restart, ctx.model); });
       if (ctx.root && c.deck_text != ctx.input.deck_text)
         std::fprintf(stderr, "linkfem: warning: the deck differs from the one that wrote %s\n", restart.c_str());
       resume_step = c.progress.step;
@@ -227,6 +200,7 @@ class QuasiStaticRunner : public AnalysisRunner {
       std::fflush(stdout);
     }
     long last_vtk = -1;
+    CommittedSolution solution;  // what the writers see of the solver
     auto on_step = [&](const StepResult& r) {
       if (ctx.root) {
         csv->write(r);
@@ -236,11 +210,12 @@ class QuasiStaticRunner : public AnalysisRunner {
       }
       if (std::abs(r.S_load) > std::abs(peak.S_load)) peak = r;
       last = r;
+      solution.capture(solver);
       if (vtk && vtk_every_ > 0 && r.step % vtk_every_ == 0) {
-        vtk->write(solver, r);
+        vtk->write(solution.view(), r.step);
         last_vtk = r.step;
       }
-      h5.write_step(solver, r);
+      h5.write_step(solution.view(), r);
       if (checkpoint_every_ > 0 && r.step % checkpoint_every_ == 0) {
         write_checkpoint(checkpoint, solver, ctx.input.deck_text);
         last_checkpoint = r.step;
@@ -260,7 +235,10 @@ class QuasiStaticRunner : public AnalysisRunner {
                         : "after step " + std::to_string(stop_after) + " as asked (-linkfem_stop_after_step)";
     }
     if (checkpoint_every_ > 0 && last.step > last_checkpoint) write_checkpoint(checkpoint, solver, ctx.input.deck_text);
-    if (vtk && last.step > 0 && last_vtk != last.step) vtk->write(solver, last);
+    if (vtk && last.step > 0 && last_vtk != last.step) {
+      solution.capture(solver);
+      vtk->write(solution.view(), last.step);
+    }
     if (vtk) vtk->finish();
     if (ctx.root) {
       std::printf("peak: S_load = %.6e at E_load = %.6e (step %ld); end: w_ext = %.6e, dissipated = %.6e\n",

@@ -1,18 +1,14 @@
 #include "output/steps_csv.hpp"
 
+#include <fstream>
 #include <stdexcept>
 
 namespace linkfem {
 
-const char* StepsCsv::header() {
-  return "step,segment,E_xx,E_yy,E_zz,E_yz,E_zx,E_xy,S_xx,S_yy,S_zz,S_yz,S_zx,S_xy,E_load,S_load,"
-         "w_ext,w_stored,dissipated,n_damaged,n_broken,snes_its,ksp_its,cuts,increment,control,implex_error";
-}
-
 StepsCsv::StepsCsv(const std::string& path) {
   f_ = std::fopen(path.c_str(), "w");
   if (!f_) throw std::runtime_error("cannot write '" + path + "'");
-  std::fprintf(f_, "%s\n", header());
+  std::fprintf(f_, "%s\n", steps_csv_header().c_str());
   std::fflush(f_);
 }
 
@@ -21,13 +17,21 @@ StepsCsv::~StepsCsv() {
 }
 
 void StepsCsv::write(const StepResult& r) {
-  std::fprintf(f_, "%ld,%d", r.step, r.segment);
-  for (int i = 0; i < 6; ++i) std::fprintf(f_, ",%.12e", r.E[i]);
-  for (int i = 0; i < 6; ++i) std::fprintf(f_, ",%.12e", r.S[i]);
-  std::fprintf(f_, ",%.12e,%.12e,%.12e,%.12e,%.12e,%ld,%ld,%d,%d,%d,%.6e,%s,%.6e\n", r.E_load, r.S_load, r.w_ext,
-               r.w_stored, r.dissipated, r.n_damaged, r.n_broken, r.snes_its, r.ksp_its, r.cuts, r.increment,
-               r.dissipation_control ? "dissipation" : "strain", r.implex_error);
+  std::fprintf(f_, "%s\n", steps_csv_row(r).c_str());
   std::fflush(f_);
+}
+
+std::vector<StepResult> read_steps_csv(const std::string& path, long last_step) {
+  std::vector<StepResult> rows;
+  std::ifstream f(path);
+  std::string header, line;
+  if (!f || !std::getline(f, header)) return rows;
+  while (std::getline(f, line)) {
+    StepResult r;
+    if (!parse_steps_csv_row(header, line, &r) || r.step > last_step) break;
+    rows.push_back(r);
+  }
+  return rows;
 }
 
 }  // namespace linkfem

@@ -6,21 +6,14 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include <algorithm>
+
 #include "elements/particle_link.hpp"
 #include "util/record_exchange.hpp"
 
 namespace linkfem {
 
 namespace {
-
-constexpr int kLinkFields = 17;  // x_i(3) branch(3) omega kappa esp1 esp2 sigma(3) e_N(3) periodic
-
-int slot_of(const LinkMaterial& m, const std::string& name) {
-  const auto names = m.history_names();
-  for (size_t i = 0; i < names.size(); ++i)
-    if (names[i] == name) return int(i);
-  return -1;
-}
 
 std::FILE* open_or_throw(const std::string& path) {
   std::FILE* f = std::fopen(path.c_str(), "w");
@@ -65,63 +58,55 @@ VtkSeries::VtkSeries(const Model& model, const std::string& output_dir, bool roo
     positions_.insert(positions_.end(), p.x, p.x + 3);
     radii_.push_back(p.r);
   }
+  for (const auto& [id, slot] : model.materials) {
+    std::vector<int> cols;
+    for (const auto& n : slot.material->history_names()) {
+      const auto it = std::find(history_names_.begin(), history_names_.end(), n);
+      cols.push_back(int(it - history_names_.begin()));
+      if (it == history_names_.end()) history_names_.push_back(n);
+    }
+    history_columns_.emplace_back(id, cols);
+  }
 }
 
-void VtkSeries::write(QuasiStaticSolver& solver, const StepResult& r) {
-  // Displacements of all nodes on rank 0.
-  Vec u = solver.displacement();
-  VecScatter sc;
-  Vec u0;
-  if (VecScatterCreateToZero(u, &sc, &u0)) throw std::runtime_error("VTK: scatter to rank 0 failed");
-  VecScatterBegin(sc, u, u0, INSERT_VALUES, SCATTER_FORWARD);
-  VecScatterEnd(sc, u, u0, INSERT_VALUES, SCATTER_FORWARD);
-
-  // This rank's links, packed, then gathered to rank 0.
-  std::vector<double> mine;
-  mine.reserve(model_.links.size() * kLinkFields);
-  HistoryStore& h = solver.history();
-  solver.assembler().for_each_link(u, [&](const LinkState& ls) {
-    const auto& pl = ls.link->element->link();
-    const Index i = ls.link->element->nodes()[0];
-    const Vec3 xi = model_.x(i), br = 2.0 * pl.half_branch();
-    const double* hc = h.committed(ls.index);
-    auto get = [&](const char* n) {
-      const int k = slot_of(*ls.link->material, n);
-      return k >= 0 ? hc[k] : 0.0;
-    };
-    const Vec3 eN = pl.frame().row(0).transpose();
-    const double v[kLinkFields] = {xi.x(), xi.y(), xi.z(), br.x(), br.y(), br.z(), get("omega"), get("kappa"),
-                                   get("eps_sp1"), get("eps_sp2"), ls.stress[0], ls.stress[1], ls.stress[2],
-                                   eN.x(), eN.y(), eN.z(), ls.link->element->num_nodes() == 3 ? 1.0 : 0.0};
-    mine.insert(mine.end(), v, v + kLinkFields);
-  });
-  int n_mine = int(mine.size()), size = 1;
-  MPI_Comm_size(model_.comm, &size);
-  std::vector<int> counts(size), displs(size);
-  MPI_Gather(&n_mine, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, model_.comm);
-  std::vector<double> all;
-  if (root_) {
-    int tot = 0;
-    for (int k = 0; k < size; ++k) displs[k] = tot, tot += counts[k];
-    all.resize(tot);
+void VtkSeries::write(const SolutionView& s, long step) {
+  // This rank's particle rows of u and its links, packed, then gathered to
+  // rank 0 (ranks in order: node order, and the links in rank order).
+  const size_t nh = history_names_.size();
+  // Per link: x_i(3) branch(3) damage inelastic(3) broken sigma(3) e_N(3) periodic history(nh)
+  const size_t fields = 18 + nh;
+  std::vector<std::vector<double>> to_root(1);
+  std::vector<double>& mine = to_root[0];
+  mine.reserve(s.model.links.size() * fields);
+  for (size_t l = 0; l < s.model.links.size(); ++l) {
+    const ModelLink& link = s.model.links[l];
+    const auto& pl = link.element->link();
+    const Vec3 xi = s.model.x(link.element->nodes()[0]), br = 2.0 * pl.half_branch();
+    const Vec3 eN = pl.frame().row(0).transpose(), in = s.inelastic_strain(l), sig = s.links[l].stress;
+    const double v[17] = {xi.x(),  xi.y(),  xi.z(),  br.x(),           br.y(), br.z(), s.damage(l), in.x(), in.y(),
+                          in.z(),  double(s.broken(l)), sig.x(), sig.y(), sig.z(), eN.x(), eN.y(), eN.z()};
+    mine.insert(mine.end(), v, v + 17);
+    mine.push_back(link.element->num_nodes() == 3 ? 1.0 : 0.0);
+    std::vector<double> h(nh, 0.0);
+    const double* hc = s.history.committed(l);
+    for (const auto& [id, cols] : history_columns_)
+      if (id == link.material_id)
+        for (size_t k = 0; k < cols.size(); ++k) h[size_t(cols[k])] = hc[k];
+    mine.insert(mine.end(), h.begin(), h.end());
   }
-  MPI_Gatherv(mine.data(), n_mine, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, 0,
-              model_.comm);
+  const std::vector<double> all = exchange_records(to_root, model_.comm);
+  std::vector<std::vector<double>> u_root(1);
+  const size_t owned = size_t(model_.owned_particle_end() - model_.owned_begin());
+  u_root[0].assign(s.u.begin(), s.u.begin() + long(6 * owned));
+  const std::vector<double> disp = exchange_records(u_root, model_.comm);
 
   if (root_) {
     char name[64];
-    std::snprintf(name, sizeof name, "vtk/particles_%06ld.vtu", r.step);
+    std::snprintf(name, sizeof name, "vtk/particles_%06ld.vtu", step);
     const std::string pfile = name;
-    std::snprintf(name, sizeof name, "vtk/links_%06ld.vtu", r.step);
+    std::snprintf(name, sizeof name, "vtk/links_%06ld.vtu", step);
     const std::string lfile = name;
     const size_t np = size_t(model_.n_particle_nodes);
-    std::vector<double> disp(6 * np);
-    const PetscScalar* a;
-    VecGetArrayRead(u0, &a);
-    for (size_t n = 0; n < np; ++n) {
-      for (int c = 0; c < 6; ++c) disp[6 * n + c] = a[6 * n + c];
-    }
-    VecRestoreArrayRead(u0, &a);
     {
       std::FILE* f = open_or_throw((std::filesystem::path(dir_) / pfile).string());
       std::fprintf(f, "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\">\n"
@@ -142,25 +127,25 @@ void VtkSeries::write(QuasiStaticSolver& solver, const StepResult& r) {
       std::fclose(f);
     }
     {
-      const size_t nl = all.size() / kLinkFields;
-      std::vector<double> lp(6 * nl), esp(3 * nl, 0.0);
+      const size_t nl = all.size() / fields;
+      std::vector<double> lp(6 * nl);
       for (size_t l = 0; l < nl; ++l) {
-        const double* v = &all[l * kLinkFields];
+        const double* v = &all[l * fields];
         for (int c = 0; c < 3; ++c) lp[6 * l + c] = v[c], lp[6 * l + 3 + c] = v[c] + v[3 + c];
-        esp[3 * l] = v[8], esp[3 * l + 1] = v[9];
       }
       std::FILE* f = open_or_throw((std::filesystem::path(dir_) / lfile).string());
       std::fprintf(f, "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\">\n"
                       "<UnstructuredGrid>\n<Piece NumberOfPoints=\"%zu\" NumberOfCells=\"%zu\">\n", 2 * nl, nl);
       std::fputs("<Points>\n", f);
       data_array(f, "position", 3, lp, 3, 0, 2 * nl);
-      std::fputs("</Points>\n<CellData Scalars=\"omega\">\n", f);
-      data_array(f, "omega", 1, all, kLinkFields, 6, nl);
-      data_array(f, "kappa", 1, all, kLinkFields, 7, nl);
-      data_array(f, "eps_sp", 3, esp, 3, 0, nl);
-      data_array(f, "sigma", 3, all, kLinkFields, 10, nl);
-      data_array(f, "normal", 3, all, kLinkFields, 13, nl);
-      data_array(f, "periodic", 1, all, kLinkFields, 16, nl);
+      std::fputs("</Points>\n<CellData Scalars=\"damage\">\n", f);
+      data_array(f, "damage", 1, all, fields, 6, nl);
+      data_array(f, "inelastic_strain", 3, all, fields, 7, nl);
+      data_array(f, "broken", 1, all, fields, 10, nl);
+      data_array(f, "sigma", 3, all, fields, 11, nl);
+      data_array(f, "normal", 3, all, fields, 14, nl);
+      data_array(f, "periodic", 1, all, fields, 17, nl);
+      for (size_t k = 0; k < nh; ++k) data_array(f, history_names_[k].c_str(), 1, all, fields, 18 + k, nl);
       std::fputs("</CellData>\n<Cells>\n<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n", f);
       for (size_t l = 0; l < nl; ++l) std::fprintf(f, "%zu %zu\n", 2 * l, 2 * l + 1);
       std::fputs("</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n", f);
@@ -170,11 +155,9 @@ void VtkSeries::write(QuasiStaticSolver& solver, const StepResult& r) {
       std::fputs("</DataArray>\n</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n", f);
       std::fclose(f);
     }
-    particles_.emplace_back(r.step, pfile);
-    links_.emplace_back(r.step, lfile);
+    particles_.emplace_back(step, pfile);
+    links_.emplace_back(step, lfile);
   }
-  VecScatterDestroy(&sc);
-  VecDestroy(&u0);
   finish();
 }
 

@@ -9,7 +9,9 @@
 #include <sstream>
 
 #include "analysis/quasistatic.hpp"
+#include "analysis/quasistatic_checkpoint.hpp"
 #include "analysis/quasistatic_load.hpp"
+#include "analysis/quasistatic_solution.hpp"
 #include "elements/particle_link.hpp"
 #include "model/build_model.hpp"
 #include "output/hdf5_results.hpp"
@@ -102,7 +104,9 @@ TEST(Hdf5Results, FileHoldsTheSolverState) {
     solver.run(
         segments(),
         [&](const StepResult& r) {
-          h5.write_step(solver, r);
+          CommittedSolution sol;
+          sol.capture(solver);
+          h5.write_step(sol.view(), r);
           steps.push_back(r);
           if (r.step == 3) {
             u3 = local(solver.displacement());
@@ -191,7 +195,7 @@ void expect_restart_continues_like_an_uninterrupted_run(const QuasiStaticSetting
     }
   }
   QuasiStaticSolver s(m, settings);
-  const Checkpoint c = read_checkpoint(path, m, s);
+  const Checkpoint c = read_checkpoint(path, m);
   EXPECT_EQ(c.deck_text, kDeck);
   EXPECT_EQ(c.progress.step, 2);
   EXPECT_EQ(c.progress.last.step, 2);
@@ -251,8 +255,7 @@ TEST(Hdf5Checkpoint, FailedWriteKeepsThePreviousCheckpoint) {
         }
       },
       nullptr);
-  QuasiStaticSolver t(m, {});
-  const Checkpoint c = read_checkpoint(path, m, t);
+  const Checkpoint c = read_checkpoint(path, m);
   EXPECT_EQ(c.progress.step, 2);
 }
 
@@ -261,9 +264,8 @@ TEST(Hdf5Checkpoint, RefusesAFileThatIsNotACheckpoint) {
   Model m = build_model(in, PETSC_COMM_WORLD);
   const fs::path dir = temp_dir("refuse");
   { Hdf5Results r(m, (dir / "results.h5").string(), kDeck, "test.in"); }
-  QuasiStaticSolver s(m, {});
   try {
-    read_checkpoint((dir / "results.h5").string(), m, s);
+    read_checkpoint((dir / "results.h5").string(), m);
     FAIL() << "a results file was read as a checkpoint";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("not a linkfem checkpoint"), std::string::npos) << e.what();
