@@ -7,12 +7,14 @@
 #include <stdexcept>
 
 #include "analysis/hardware_bound.hpp"
+#include "analysis/homogenization_checks.hpp"
 #include "analysis/homogenization_operators.hpp"
 #include "elements/particle_link.hpp"
 #include "fem/affine_field.hpp"
 #include "fem/assembler.hpp"
 #include "fem/linear_solver.hpp"
 #include "fem/nonfinite.hpp"
+#include "util/error.hpp"
 #include "util/memory_usage.hpp"
 
 namespace linkfem {
@@ -120,6 +122,15 @@ HomogenizationResult homogenize(const Model& model, HomogenizationOperators& ops
   report("assembled and set up " + res.solver);
 
   const PetscInt e0 = PetscInt(kDofsPerNode * model.control_node);
+  const double unit = ops.stiffness_unit();  // the operators are K / unit
+  if (!std::isnormal(unit) || unit > 1e300) {
+    char buf[320];
+    std::snprintf(buf, sizeof buf,
+                  "homogenization: the links' stiffness k·A/L is about %.3g, outside the range double precision "
+                  "can solve with (1e-308 to 1e300): give k_N, k_S and the areas in other units",
+                  unit);
+    throw InputError(buf);
+  }
   PetscVec xp = asm_.create_vector(), b = asm_.create_vector(), r = asm_.create_vector();
   PetscVec xs[6];  // the six solutions, for the energy form of D below
   for (int k = 0; k < 6; ++k) {
@@ -136,7 +147,7 @@ HomogenizationResult homogenize(const Model& model, HomogenizationOperators& ops
     for (int i = 0; i < 6; ++i) {
       PetscScalar ri = 0;
       LF_PETSC(VecDot(ops.strain_coupling(i), x, &ri));
-      res.D(i, k) = ri / model.volume;
+      res.D(i, k) = unit * ri / model.volume;
     }
     check_stress_column(res.D, k, "reactions");
     // Love–Weber: σ = (1/V) Σ F ⊗ l over all links.
@@ -171,7 +182,7 @@ HomogenizationResult homogenize(const Model& model, HomogenizationOperators& ops
     for (int i = 0; i < 6; ++i) {
       PetscScalar xr = 0;
       LF_PETSC(VecDot(xs[i], r, &xr));
-      res.D(i, k) -= xr / model.volume;
+      res.D(i, k) -= unit * xr / model.volume;
     }
     check_stress_column(res.D, k, "energy form");
   }
@@ -196,6 +207,9 @@ HomogenizationResult homogenize(const Model& model, HomogenizationOperators& ops
     lap("hardware_bound");
   }
   res.constants = elastic_constants(0.5 * (res.D + res.D.transpose()));
+  res.love_weber_disagreement = love_weber_disagreement(res.D, res.D_love_weber);
+  check_carries_load(res.D, res.D_affine);
+  check_result(res, model.comm);
   return res;
 }
 

@@ -17,6 +17,7 @@ struct HomogenizationResult {
   Mat6 D = Mat6::Zero();              ///< from the reactions, in the energy form x_iᵀ K x_k / V
   Mat6 D_love_weber = Mat6::Zero();   ///< from the link forces
   Mat6 D_affine = Mat6::Zero();       ///< affine bound (21)
+  double love_weber_disagreement = 0; ///< ‖D − D_love_weber‖ / ‖D‖
   ElasticConstants constants;
   AnalyticEstimate analytic;          ///< (26)–(27) for the links' k_N, k_S
   double sum_area_length = 0;         ///< Σ A_c L_c
@@ -36,7 +37,9 @@ struct HomogenizationResult {
   std::map<std::string, double> hardware;
 };
 
-/// Collective. Throws std::runtime_error if a solve does not converge.
+/// Collective. Throws std::runtime_error if a solve does not converge or a
+/// result is not finite, InputError if the links carry no load under some
+/// strain (analysis/homogenization_checks.hpp).
 /// `progress` (if set) receives one line per phase and load case, for long runs.
 HomogenizationResult homogenize(const Model& model,
                                 const std::function<void(const std::string&)>& progress = nullptr);

@@ -15,6 +15,10 @@ Mat HomogenizationOperators::assemble_stiffness() {
   // same values as a matrix made afresh.
   if (!reuse_ || !K_) K_ = assembler_.create_matrix();
   assembler_.assemble(u_, nullptr, K_, TangentKind::Elastic);
+  // In the stiffness unit (a power of two, so exact): the solver's numbers are
+  // near 1 whatever the units; homogenize() multiplies the stresses back.
+  unit_ = linkfem::stiffness_unit(model_, K_);
+  LF_PETSC(MatScale(K_, 1.0 / unit_));
   return K_;
 }
 
@@ -43,6 +47,7 @@ void HomogenizationOperators::set_up_solver(std::string* description) {
     LF_PETSC(MatSetOption(P_, MAT_KEEP_NONZERO_PATTERN, PETSC_TRUE));
   }
   assembler_.assemble(u_, nullptr, P_, TangentKind::Elastic, Coupling::ParticlesOnly);
+  LF_PETSC(MatScale(P_, 1.0 / unit_));
   LF_PETSC(MatZeroRowsColumns(P_, PetscInt(cons_.rows.size()), cons_.rows.data(), cons_.diagonal,
                               nullptr, nullptr));
   LF_PETSC(MatDiagonalSet(P_, shift_, ADD_VALUES));

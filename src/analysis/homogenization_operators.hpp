@@ -38,7 +38,11 @@ class HomogenizationOperators {
   HomogenizationOperators& operator=(const HomogenizationOperators&) = delete;
 
   /// Assemble K (all couplings) at u = 0 for the model's current link materials. Collective.
+  /// K is stored divided by stiffness_unit() (fem/linear_solver.hpp), and so
+  /// are P, K_c and the strain couplings.
   Mat assemble_stiffness();
+  /// The unit the stored matrices are in (set by assemble_stiffness()).
+  double stiffness_unit() const { return unit_; }
   /// After assemble_stiffness(): the constraints, the strain couplings, P, the
   /// operator and the KSP for the current values, and KSPSetUp. Without reuse
   /// this frees K. `description` (may be null) gets the solver's name, e.g.
@@ -70,6 +74,7 @@ class HomogenizationOperators {
   Constraints cons_;
   std::string description_;
   int setups_ = 0;
+  double unit_ = 1.0;
 };
 
 }  // namespace linkfem

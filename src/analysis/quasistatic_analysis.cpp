@@ -22,6 +22,7 @@
 #include "output/vtk_writer.hpp"
 #include "registry/analysis_registry.hpp"
 #include "util/collective_error.hpp"
+#include "util/warnings.hpp"
 
 namespace linkfem {
 
@@ -243,6 +244,16 @@ class QuasiStaticRunner : public AnalysisRunner {
     if (ctx.root) {
       std::printf("peak: S_load = %.6e at E_load = %.6e (step %ld); end: w_ext = %.6e, dissipated = %.6e\n",
                   peak.S_load, peak.E_load, peak.step, last.w_ext, last.dissipated);
+      if (peak.step == 1 && last.step > 1) {
+        // The curve fell after its first step: the peak lies somewhere in (0, E_load of step 1].
+        char w[400];
+        std::snprintf(w, sizeof w,
+                      "the peak is at step 1, the first step: the load went past it within one step (E_load 0 to "
+                      "%.3e), so the peak stress and strain are not resolved; use more steps or a smaller strain",
+                      peak.E_load);
+        std::printf("warning: %s\n", w);
+        warn(w);
+      }
       if (outcome == QuasiStaticOutcome::Stopped) std::printf("stopped: %s\n", message.c_str());
       if (outcome == QuasiStaticOutcome::Separated) std::printf("%s\n", message.c_str());
       std::printf("results: %s\n", (out / "steps.csv").string().c_str());

@@ -96,7 +96,7 @@ SweepSummary run_sweep(const SweepOptions& opt, MPI_Comm comm) {
   for (double r : opt.ratios)
     if (!(r >= 1.0)) throw InputError("sweep: interaction ratios must be >= 1, got " + json_number(r));
   for (double a : opt.ksr)
-    if (!(a > 0)) throw InputError("sweep: k_S/k_N values must be > 0, got " + json_number(a));
+    if (!(a >= 0)) throw InputError("sweep: k_S/k_N values must be >= 0, got " + json_number(a));
   if (!(opt.kn > 0)) throw InputError("sweep: k_N must be > 0");
 
   std::vector<PackingJob> jobs;

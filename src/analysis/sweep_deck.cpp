@@ -141,7 +141,7 @@ SweepOptions sweep_options_from_deck(const ParamValues& analysis, const std::vec
         "ratio", lists.at("ratio"), false, [](double x) { return x >= 1; }, ">= 1 (I_R: L <= 2*I_R*R)");
   if (given("ksr"))
     o.ksr = numbers(
-        "ksr", lists.at("ksr"), false, [](double x) { return x > 0; }, "> 0");
+        "ksr", lists.at("ksr"), false, [](double x) { return x >= 0; }, ">= 0");
   if (given("packings")) {
     const List& l = lists.at("packings");
     for (const char* k : {"n", "seeds"})

@@ -94,27 +94,56 @@ PetscMat constrained_copy(Mat K, const Constraints& c) {
   return Kc;
 }
 
-PetscVec stabilisation_shift(const Model& m, Mat K, const Constraints& c, double eps) {
-  PetscVec d;
-  LF_PETSC(MatCreateVecs(K, nullptr, d.out()));
-  LF_PETSC(MatGetDiagonal(K, d));
+namespace {
+/// Per DOF component (u, v, w, φx, φy, φz), the mean |diagonal| of K over the
+/// particle nodes (the control node left out). Collective.
+std::array<double, kDofsPerNode> mean_diagonal(const Model& m, Vec d) {
   PetscInt lo = 0, hi = 0;
   LF_PETSC(VecGetOwnershipRange(d, &lo, &hi));
   const PetscInt control_lo = PetscInt(kDofsPerNode * m.control_node);
   std::array<double, kDofsPerNode> sum{}, mean{};
-  {
-    const PetscScalar* a;
-    LF_PETSC(VecGetArrayRead(d, &a));
-    for (PetscInt i = lo; i < hi && i < control_lo; ++i) sum[i % kDofsPerNode] += std::abs(a[i - lo]);
-    LF_PETSC(VecRestoreArrayRead(d, &a));
-  }
+  const PetscScalar* a;
+  LF_PETSC(VecGetArrayRead(d, &a));
+  for (PetscInt i = lo; i < hi && i < control_lo; ++i) sum[i % kDofsPerNode] += std::abs(a[i - lo]);
+  LF_PETSC(VecRestoreArrayRead(d, &a));
   MPI_Allreduce(sum.data(), mean.data(), kDofsPerNode, MPI_DOUBLE, MPI_SUM, m.comm);
-  // A component with zero stiffness everywhere (e.g. rotations when k_S = 0)
-  // borrows the scale of the translations, times the squared radius.
+  for (double& x : mean) x /= double(m.n_particle_nodes);
+  return mean;
+}
+
+PetscVec diagonal_of(Mat K) {
+  PetscVec d;
+  LF_PETSC(MatCreateVecs(K, nullptr, d.out()));
+  LF_PETSC(MatGetDiagonal(K, d));
+  return d;
+}
+}  // namespace
+
+double stiffness_unit(const Model& m, Mat K) {
+  const std::array<double, kDofsPerNode> mean = mean_diagonal(m, diagonal_of(K));
+  const double t = (mean[0] + mean[1] + mean[2]) / 3;
+  if (!(t > 0) || !std::isfinite(t)) return 1.0;
+  int e = 0;
+  std::frexp(t, &e);
+  return std::ldexp(1.0, e - 1);  // a power of two: dividing by it is exact
+}
+
+PetscVec stabilisation_shift(const Model& m, Mat K, const Constraints& c, double eps) {
+  PetscVec d = diagonal_of(K);
+  PetscInt lo = 0, hi = 0;
+  LF_PETSC(VecGetOwnershipRange(d, &lo, &hi));
+  const PetscInt control_lo = PetscInt(kDofsPerNode * m.control_node);
+  std::array<double, kDofsPerNode> mean = mean_diagonal(m, d);
+  // A component with no stiffness of its own (the rotations when k_S = 0) has
+  // only rounding left on its diagonal, ~1e-32 of the translations' (the
+  // normal of a link times its own branch, squared): a shift of ε times that
+  // would amplify rounding by ~1e40. Such a component borrows the scale of the
+  // translations, times the squared radius (a rotation's lever arm).
   const double r0 = m.first_radius;
+  const double translation = std::max({mean[0], mean[1], mean[2]});
   for (int k = 0; k < kDofsPerNode; ++k) {
-    mean[k] /= double(m.n_particle_nodes);
-    if (!(mean[k] > 0)) mean[k] = (k < 3 ? 1.0 : r0 * r0) * std::max({mean[0], mean[1], mean[2], 1e-300});
+    const double borrowed = (k < 3 ? 1.0 : r0 * r0) * translation;
+    if (!(mean[k] > kNegligibleStiffness * borrowed)) mean[k] = borrowed > 0 ? borrowed : 1.0;
   }
   {
     PetscScalar* a;
@@ -269,7 +298,9 @@ PetscKSP make_linear_solver(const Model& m, Mat A, Mat P, std::string* descripti
   LF_PETSC(KSPCreate(m.comm, ksp.out()));
   LF_PETSC(KSPSetOperators(ksp, A, P));
   LF_PETSC(KSPSetType(ksp, KSPCG));
-  LF_PETSC(KSPSetTolerances(ksp, rtol, 1e-300, PETSC_DEFAULT, 2000));
+  // Relative only: an absolute floor would end the solve at once for a cell
+  // whose stiffness or area is tiny (k_N = 1e-300: ‖b‖ below any fixed atol).
+  LF_PETSC(KSPSetTolerances(ksp, rtol, 0.0, PETSC_DEFAULT, 2000));
   // Converge on the true residual: the preconditioned one carries the
   // zero-energy-mode components amplified by 1/ε, which never decay and would
   // make CG iterate past convergence into a breakdown.

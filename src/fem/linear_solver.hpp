@@ -53,6 +53,18 @@ PetscMat stabilised_copy(const Model& m, Mat K, Mat Kc, const Constraints& c, do
 /// control node), for stabilising a matrix in place.
 PetscVec stabilisation_shift(const Model& m, Mat K, const Constraints& c, double eps);
 
+/// A component whose mean diagonal is below this fraction of the translations'
+/// (times R² for rotations) is taken to have no stiffness of its own
+/// (stabilisation_shift): rounding leaves ~1e-32 there, a genuine soft
+/// component (k_S/k_N ≥ 1e-20 is still solved as itself) far more.
+constexpr double kNegligibleStiffness = 1e-24;
+
+/// The stiffness unit of K: the power of two nearest below the mean diagonal
+/// of its translation DOFs. Dividing K by it (exact in floating point) puts the
+/// solver's numbers near 1 whatever the units of k_N, A and L, so that a cell
+/// with k_N = 1e-300 is solved like one with k_N = 1. Collective.
+double stiffness_unit(const Model& m, Mat K);
+
 /// The operator x ↦ P x − diag(shift) x, matrix-free: with P stabilised in
 /// place (Kc + diag(shift)) it applies Kc exactly, so one stored matrix serves
 /// as both the Krylov operator and the preconditioning matrix. Keeps references

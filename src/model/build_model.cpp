@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdint>
 
+#include "model/link_geometry_warnings.hpp"
 #include "model/local_links.hpp"
 #include "model/node_numbering.hpp"
 #include "model/particle_directory.hpp"
@@ -47,12 +48,14 @@ Model build_model(const ModelInput& in, MPI_Comm comm, PartitionMethod method) {
   const bool explicit_links = !in.links_rule;
 
   // 1. Rank 0 deals the particles out by slabs, each with the halo its links reach.
-  double shared[2] = {0, 0};  // largest radius, packing fraction
+  double shared[3] = {0, 0, 0};  // largest radius, packing fraction, smallest radius
   if (rank == 0 && in.packing.size() > 0) {
     shared[0] = *std::max_element(in.packing.r.begin(), in.packing.r.end());
     shared[1] = in.packing.packing_fraction();
+    shared[2] = *std::min_element(in.packing.r.begin(), in.packing.r.end());
   }
-  MPI_Bcast(shared, 2, MPI_DOUBLE, 0, comm);
+  MPI_Bcast(shared, 3, MPI_DOUBLE, 0, comm);
+  warn_unequal_radii(shared[2], shared[0], comm);
   const double halo = explicit_links ? 0.0 : 2.0 * in.links_rule->ratio * shared[0];  // L ≤ I_R (r_i + r_j)
   SlabParticles s = scatter_by_slab(in.packing, halo, explicit_links, comm);
   const Index n_copies = Index(s.id.size()), n_input = s.n_total;
@@ -162,7 +165,10 @@ Model build_model(const ModelInput& in, MPI_Comm comm, PartitionMethod method) {
   const std::string interior = in.links_rule ? in.links_rule->element : "ParticleLink";
   const std::string periodic = in.links_rule ? in.links_rule->periodic_element : "PeriodicLink";
   double sums[2] = {0, 0};  // Σ L over the kept links, links through the boundary
+  LinkGeometryWatch watch;
   for (const LinkRecord& l : my_links) {
+    watch.visit(m.local_radius[l.node_i - begin], l.r_j, Vec3(l.branch[0], l.branch[1], l.branch[2]).norm(),
+                m.local_particle[l.node_i - begin], l.particle_j);
     LinkSpec spec;
     spec.i = l.node_i;
     spec.j = l.node_j;
@@ -184,6 +190,7 @@ Model build_model(const ModelInput& in, MPI_Comm comm, PartitionMethod method) {
   MPI_Allreduce(MPI_IN_PLACE, sums, 2, MPI_DOUBLE, MPI_SUM, comm);
   st.sum_link_length = sums[0];
   st.n_periodic_links = Index(sums[1]);
+  watch.warn_collectively(comm);
   return m;
 }
 

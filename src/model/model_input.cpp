@@ -75,6 +75,29 @@ ParamSpec output_spec() {
   return s;
 }
 
+/// Lengths (cell sides, radii) outside [kMinLength, kMaxLength] are refused:
+/// volumes and energies are products of three lengths (and a stiffness), which
+/// double precision holds only within ~1e±308.
+constexpr double kMinLength = 1e-100, kMaxLength = 1e100;
+
+void check_length_range(const Packing& p, const SourceLoc& where, const std::string& source) {
+  if (p.size() == 0) return;
+  const auto [rmin, rmax] = std::minmax_element(p.r.begin(), p.r.end());
+  const double cmin = p.cell.minCoeff(), cmax = p.cell.maxCoeff();
+  std::ostringstream m;
+  m.precision(3);
+  if (cmin < kMinLength || cmax > kMaxLength)
+    m << "the cell sides (" << p.cell.x() << ", " << p.cell.y() << ", " << p.cell.z() << ")";
+  else if (*rmin < kMinLength || *rmax > kMaxLength)
+    m << "the radii (" << *rmin << " to " << *rmax << ")";
+  else
+    return;
+  m << " of " << source << " lie outside [" << kMinLength << ", " << kMaxLength
+    << "]: coordinates out of range (the cell volume and the link energies, products of three lengths, "
+       "would over- or underflow double precision); rescale the lengths, e.g. to R = 1";
+  throw InputError(where, m.str());
+}
+
 }  // namespace
 
 std::string resolve_path(const std::string& deck_dir, const std::string& path) {
@@ -231,7 +254,10 @@ ModelInput read_model_input(const Deck& deck, const TextFileReader& read_file, b
     const ParamValues v = parse_record(*packing_rec, {}, packing_spec());
     if (v.given("file")) {
       const std::string path = resolve_path(in.deck_dir, v.string("file"));
-      if (load_packing) in.packing = parse_packing(read_file(path, v.loc("file")), path, cell);
+      if (load_packing) {
+        in.packing = parse_packing(read_file(path, v.loc("file")), path, cell);
+        check_length_range(in.packing, v.loc("file"), "'" + path + "'");
+      }
       in.packing_source = path;
     } else {
       GeneratorOptions opt;
@@ -239,6 +265,14 @@ ModelInput read_model_input(const Deck& deck, const TextFileReader& read_file, b
       opt.seed = static_cast<std::uint64_t>(v.integer("seed"));
       opt.radius = v.real("radius");
       if (opt.n < 16) throw v.error("n", "the generator needs n >= 16");
+      if (opt.radius < kMinLength || opt.radius > kMaxLength) {
+        std::ostringstream m;
+        m.precision(3);
+        m << "radius " << opt.radius << " lies outside [" << kMinLength << ", " << kMaxLength
+          << "]: coordinates out of range (the cell volume and the link energies would over- or underflow "
+             "double precision); rescale the lengths, e.g. to R = 1";
+        throw v.error("radius", m.str());
+      }
       if (load_packing) in.packing = generate_packing(opt);
       in.packing_source = "generated (n " + std::to_string(opt.n) + ", seed " + std::to_string(opt.seed) + ")";
     }
@@ -260,8 +294,12 @@ ModelInput read_model_input(const Deck& deck, const TextFileReader& read_file, b
     // As for packing files: coincident particles otherwise fail later, in an
     // element, without a place (or look like rattlers).
     in.packing_source = "Particle records";
-    if (load_packing) check_coincident(in.packing, lines, deck.path);
-    else in.packing = Packing{};  // only rank 0 keeps (and checks) the particles
+    if (load_packing) {
+      check_coincident(in.packing, lines, deck.path);
+      check_length_range(in.packing, cell_loc, "the Cell and Particle records");
+    } else {
+      in.packing = Packing{};
+    }  // only rank 0 keeps (and checks) the particles
   } else {
     throw InputError(SourceLoc{deck.path, 0, 0},
                      "no particles: expected a 'Packing file \"PATH\"' record, 'Packing generate n N', or "

@@ -99,7 +99,7 @@ std::string homogenization_summary(const Model& m, const ModelInput& in, const H
     }
     o << "\n";
   }
-  const double lw = (r.D - r.D_love_weber).norm() / r.D.norm();
+  const double lw = r.love_weber_disagreement;
   std::snprintf(buf, sizeof buf,
                 "  Love-Weber average agrees to %.2e (relative)\n\n"
                 "  E   %12.5e %12.5e %12.5e   avg %.6g\n"

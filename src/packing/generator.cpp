@@ -20,6 +20,7 @@
 #include "packing/rng.hpp"
 #include "packing/soft_spheres.hpp"
 #include "util/error.hpp"
+#include "util/warnings.hpp"
 
 namespace linkfem {
 namespace {
@@ -196,7 +197,7 @@ Packing generate_packing(const GeneratorOptions& opt, GeneratorReport* report) {
       }
       lo = hi.phi;
       saved.pop_back();
-      if (saved.empty()) throw InputError("pack: lost the jammed state (try another seed)");
+      if (saved.empty()) throw InputError("pack: lost the jammed state (raise --max-iterations, or try another seed)");
       restore_last();
       continue;
     }
@@ -251,6 +252,18 @@ Packing generate_packing(const GeneratorOptions& opt, GeneratorReport* report) {
   rep.energy_per_particle = hi_stage.energy_per_particle;
   rep.force_residual = hi_stage.force_residual;
   rep.converged = hi_stage.converged;
+  if (!rep.converged) {
+    // The packing is written (it is jammed and usable), but not relaxed to
+    // the force balance asked for: say so rather than leave it to the table.
+    char w[400];
+    std::snprintf(w, sizeof w,
+                  "pack: the final relaxation stopped at its iteration limit (%lld FIRE iterations) with a force "
+                  "residual %.2e of the mean contact force, %.3g times the tolerance %.1e: the packing is jammed "
+                  "but not in force balance to the tolerance (raise --max-iterations, or try another seed)",
+                  static_cast<long long>(hi_stage.iterations), hi_stage.force_residual,
+                  hi_stage.force_residual / opt.force_tol, opt.force_tol);
+    warn(w);
+  }
   rep.pressure = hi_stage.pressure;
 
   // 4. Clean-up: if any overlap exceeds max_overlap·R, expand positions and

@@ -124,6 +124,43 @@ linkfem_bad_input(sweep_ratio_below_one
 linkfem_bad_input(sweep_model_record
   "decks/sweep_model_record.in:4:1: a 'Links' record does not belong in an 'Analysis sweep' deck")
 
+# ---- more records given twice, or in the wrong combination
+linkfem_bad_input(second_cell "decks/second_cell.in:4:1: second Cell record (the first is at decks/second_cell.in:3:1)")
+linkfem_bad_input(second_packing
+  "decks/second_packing.in:4:1: second Packing record (the first is at decks/second_packing.in:3:1)")
+linkfem_bad_input(second_links "decks/second_links.in:5:1: second Links record (the first is at decks/second_links.in:4:1)")
+linkfem_bad_input(second_output "decks/second_output.in:7:1: second Output record")
+linkfem_bad_input(links_and_link "decks/links_and_link.in:7:1: a deck has either a Links record or Link records, not both")
+linkfem_bad_input(file_with_n
+  "decks/file_with_n.in:3:1: Packing: 'n', 'seed' and 'radius' belong to 'generate', not to 'file'")
+linkfem_bad_input(generate_without_n "decks/generate_without_n.in:3:1: Packing: 'generate' needs 'n N'")
+linkfem_bad_input(cell_zero "decks/cell_zero.in:3:1: Cell sides must be > 0")
+linkfem_bad_input(material_without_type "decks/material_without_type.in:5:12: unknown material type 'kn'")
+linkfem_bad_input(negative_shear_stiffness
+  "decks/negative_shear_stiffness.in:5:34: Material 1 (LinkElastic): ks must be >= 0, got -0.1")
+linkfem_bad_input(missing_ks
+  "decks/missing_ks.in:5:1: Material 1 (LinkElastic): missing required key 'ks' (shear stiffness k_S (stress per unit strain))")
+linkfem_bad_input(image_not_integer "decks/image_not_integer.in:6:28: Link 0: key 'image' expects integers, got 0.5")
+linkfem_bad_input(zero_area "decks/zero_area.in:4:34: Links: area must be > 0, got 0")
+linkfem_bad_input(ratio_nan "decks/ratio_nan.in:4:13: Links: key 'ratio' expected a finite number, got 'nan'")
+linkfem_bad_input(analysis_unknown_key
+  "decks/analysis_unknown_key.in:2:25: Analysis (homogenization): unknown key 'tolerance'")
+linkfem_bad_input(output_unknown_key
+  "decks/output_unknown_key.in:6:8: Output: unknown key 'dri' (did you mean 'dir'?); keys: dir")
+linkfem_bad_input(plugin_missing
+  "decks/plugin_missing.in:2:8: plug-in 'no_such_plugin.so' not found (looked for: decks/no_such_plugin.so)")
+linkfem_bad_input(packing_empty_path "decks/packing_empty_path.in:3:9: cannot open '': No such file or directory")
+linkfem_bad_command(two_decks "unexpected argument 'decks/second_links.in' (the deck is 'decks/second_cell.in')"
+  decks/second_cell.in decks/second_links.in)
+
+# ---- quasi-static load records
+linkfem_bad_input(qs_no_load "decks/qs_no_load.in:2:1: Analysis quasistatic needs at least one Load record")
+linkfem_bad_input(qs_zero_steps "decks/qs_zero_steps.in:6:49: Load (uniaxial): steps must be >= 1, got 0")
+linkfem_bad_input(qs_zero_direction
+  "decks/qs_zero_direction.in:6:1: Load (uniaxial): the load direction must be a non-zero vector")
+linkfem_bad_input(qs_shear_along_normal
+  "decks/qs_shear_along_normal.in:6:1: Load (shear): the shear direction must not be parallel to the plane normal")
+
 # ---- packing files (each deck decks/pk_NAME.in reads packings/NAME.txt)
 linkfem_bad_input(pk_nan "packings/nan.txt:3:1: x is not finite ('nan')")
 linkfem_bad_input(pk_inf "packings/inf.txt:3:7: radius r is not finite ('inf')")
@@ -144,6 +181,47 @@ linkfem_bad_input(pk_no_links
   "decks/pk_no_links.in:4:1: the packing has no load-carrying links at interaction ratio")
 linkfem_bad_input(pk_yade_format "packings/yade_format.txt:1:1: unsupported format line: expected '#format x_y_z_r'")
 linkfem_bad_input(pk_binary "packings/binary.txt:3:1: file does not look like a text packing (control byte 0x00)")
+linkfem_bad_input(pk_five_columns "packings/five_columns.txt:3:1: expected 4 numbers 'x y z r', found 5 words")
+linkfem_bad_input(pk_nan_cell "packings/nan_cell.txt:1:10: cell side Cy is not finite ('nan')")
+
+# ---- geometry out of the range double precision can hold (products of three lengths)
+linkfem_bad_input(geometry_huge
+  "decks/geometry_huge.in:4:1: the cell sides (4e+110, 4e+110, 4e+110) of the Cell and Particle records lie outside [1e-100, 1e+100]: coordinates out of range")
+linkfem_bad_input(geometry_tiny
+  "decks/geometry_tiny.in:3:1: the cell sides (4e-110, 4e-110, 4e-110) of the Cell and Particle records lie outside [1e-100, 1e+100]: coordinates out of range")
+linkfem_bad_input(pk_huge
+  "decks/pk_huge.in:3:9: the cell sides (4e+110, 4e+110, 4e+110) of 'packings/huge.txt' lie outside [1e-100, 1e+100]: coordinates out of range")
+linkfem_bad_input(generate_huge_radius
+  "decks/generate_huge_radius.in:3:30: Packing: radius 1e+110 lies outside [1e-100, 1e+100]: coordinates out of range")
+
+# ---- link networks that do not carry load: refused by the homogenization,
+# after the set-up (the output folder may exist, no result is written)
+function(linkfem_bad_result name expect)
+  linkfem_bad_command(${name} "${expect}" --after-setup decks/${name}.in ${ARGN})
+endfunction()
+linkfem_bad_result(not_spanning "homogenization: the link network carries no load in any direction (D_e = 0 to")
+linkfem_bad_result(self_image_link
+  "homogenization: the link network does not carry load in direction y (ε_yy), direction z (ε_zz), shear ε_yz, shear ε_zx, shear ε_xy (D_e has 5 eigenvalues")
+linkfem_bad_result(layers_not_linked
+  "homogenization: the link network does not carry load in direction y (ε_yy), direction z (ε_zz), shear ε_yz, shear ε_zx, shear ε_xy (D_e has 5 eigenvalues")
+
+# ---- accepted with a warning (exit status 0, "linkfem: warning: ..." on stderr)
+function(linkfem_warning name expect)
+  add_test(NAME bad_input.${name}
+           COMMAND ${LINKFEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/expect_warning.py ${LINKFEM_EXE}
+                   ${CMAKE_CURRENT_BINARY_DIR}/out/${name} "${expect}" ${ARGN}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(bad_input.${name} PROPERTIES LABELS bad_input TIMEOUT 120)
+endfunction()
+function(linkfem_warning_deck name expect)
+  linkfem_warning(${name} "${expect}" decks/${name}.in -o ${CMAKE_CURRENT_BINARY_DIR}/out/${name})
+endfunction()
+linkfem_warning_deck(warn_overlap "particles 4 and 13 (input indices) overlap by 0.3 R")
+linkfem_warning_deck(warn_nearly_coincident "particles 13 and 27 (input indices) are only 1e-06 R apart")
+linkfem_warning_deck(warn_unequal_radii "the radii range from 1 to 1.02 (ratio 1.02)")
+linkfem_warning_deck(warn_peak_first_step "the peak is at step 1, the first step")
+linkfem_warning(warn_pack_not_converged "pack: the final relaxation stopped at its iteration limit"
+  pack --n 64 --seed 1 --max-iterations 10 --out ${CMAKE_CURRENT_BINARY_DIR}/out/warn_pack_not_converged/p.txt)
 
 # ---- open: the link search (src/model/link_search.cpp) sizes its cell list by
 # the cell, so a large, nearly empty cell exhausts memory (exit status 2,

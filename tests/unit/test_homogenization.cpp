@@ -348,5 +348,57 @@ TEST(InexactSolve, EnergyFormErrorIsQuadraticInTheTolerance) {
   EXPECT_LT(rel(run(p, 1.05, kN, kS).D, D), 1e-10);
 }
 
+// ------------------------------------------------------ the problem's own scale
+
+// k_S = 0, a central-force network: the rotations carry no stiffness (their
+// diagonal holds only rounding), yet the translations of a jammed packing are
+// rigid and D_e is well defined. Against the dense pseudo-inverse Schur
+// complement, which drops the rotations with the other null directions.
+TEST(Scale, CentralForceNetworkMatchesDenseReference) {
+  Model m;
+  const HomogenizationResult r = run(yade(100), 1.05, kN, 0.0, &m);
+  const DenseReference ref = dense_reference(m);
+  std::printf("k_S = 0: E/k_N %.4f nu %.4f, dense nullity %ld, counted %ld\n", r.constants.E_avg / kN,
+              r.constants.nu_avg, ref.nullity, r.zero_energy_modes);
+  EXPECT_LT(rel(r.D, ref.D), 1e-8) << "PETSc D =\n" << r.D << "\ndense D =\n" << ref.D;
+  EXPECT_LT(rel(r.D_love_weber, r.D), 1e-8);
+  // The limit k_S → 0 from above is continuous: k_S/k_N = 1e-12 differs by O(1e-12).
+  EXPECT_LT(rel(run(yade(100), 1.05, kN, 1e-12 * kN).D, r.D), 1e-8);
+}
+
+// D_e is linear in the stiffness and in a uniform facet area: k_N, k_S scaled
+// by 1e-300 (or the area set to 1e-300) scale D_e by the same factor. An
+// absolute solver tolerance used to stop CG at once there (D_e = affine bound).
+TEST(Scale, TinyStiffnessAndAreaScaleDe) {
+  const Packing p = yade(100);
+  const HomogenizationResult ref = run(p, 1.05, kN, kS);
+  const double s = 1e-300;
+  const HomogenizationResult tiny = run(p, 1.05, s * kN, s * kS);
+  EXPECT_GT(tiny.iterations[0], 0);
+  EXPECT_LT(rel(Mat6(tiny.D / s), ref.D), 1e-8) << "D / 1e-300 =\n" << tiny.D / s << "\nD =\n" << ref.D;
+  EXPECT_LT(tiny.love_weber_disagreement, 1e-8);
+  auto with_area = [&](double area) {
+    ModelInput in = make_input(p, 1.05, kN, kS);
+    in.links_rule->area = area;
+    return homogenize(build_model(in, PETSC_COMM_WORLD));
+  };
+  const HomogenizationResult unit_area = with_area(1.0), tiny_area = with_area(s);
+  EXPECT_LT(rel(Mat6(tiny_area.D / s), unit_area.D), 1e-8);
+}
+
+// A simple cubic cell with k_S = 0 has no shear stiffness at all (π k_S/8):
+// refused, naming the shears, instead of reporting ν and E from a singular D_e.
+TEST(Scale, SingularDeIsRefusedNamingTheStrain) {
+  try {
+    run(simple_cubic(3, 1.0), 1.001, kN, 0.0);
+    FAIL() << "a D_e without shear stiffness was accepted";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("does not carry load in shear ε_yz, shear ε_zx, shear ε_xy (D_e has 3 eigenvalues"),
+              std::string::npos)
+        << what;
+  }
+}
+
 }  // namespace
 }  // namespace linkfem

@@ -89,8 +89,9 @@ TEST(SweepDeck, RefusalsSayWhereAndWhat) {
             "2:9: Sweep: key 'n' expects integers, got 100.5");
   EXPECT_EQ(error_of(head + "Sweep n 8 seeds 1 ratio 1.3 ksr 1\n"),
             "2:9: Sweep: n values must be >= 16 (the generator's minimum) and <= 1000000000, got 8");
-  EXPECT_EQ(error_of(head + "Sweep n 100 seeds 1 ratio 1.3 ksr 0\n"),
-            "2:35: Sweep: ksr values must be > 0, got 0");
+  // k_S = 0 (a central-force network) is a valid run; below it is not.
+  EXPECT_EQ(error_of(head + "Sweep n 100 seeds 1 ratio 1.3 ksr -0.1\n"),
+            "2:35: Sweep: ksr values must be >= 0, got -0.1");
   EXPECT_EQ(error_of(head + "Sweep n 100 seeds 1 ratio 1.3 ksr nan\n"),
             "2:35: Sweep: key 'ksr' expects finite numbers, got word 'nan'");
   EXPECT_EQ(error_of(head + "Sweep n 100 seeds 1 ratio ksr 1\n"),
