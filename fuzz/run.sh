@@ -2,15 +2,20 @@
 # Build the libFuzzer targets with clang (-fsanitize=fuzzer,address,undefined)
 # and run each for a bounded time.
 #
-#   fuzz/run.sh [SECONDS_PER_TARGET]     (default 120)
+#   fuzz/run.sh [SECONDS_PER_TARGET] [TARGET...]   (default 120 s; deck packing checkpoint)
 #
 # Build and corpora go to $LINKFEM_FUZZ_BUILD (default build-fuzz/ in the
 # source tree); the seeds (tests/bad_inputs, inputs, tests/data) are only read.
 # A crash leaves its input as build-fuzz/crash-<target>-*; reproduce it with
 #   build-fuzz/fuzz_deck build-fuzz/crash-deck-...
 # The last lines of each log (build-fuzz/<target>.log) give the executions.
+# fuzz_checkpoint (the restart reader) links the Release library of
+# $LINKFEM_BUILD (default build/; make it first), with the reader itself
+# (src/output/hdf5_results.cpp) compiled instrumented.
 set -eu
 seconds=${1:-120}
+[ $# -gt 0 ] && shift
+targets=${*:-deck packing checkpoint}
 src=$(cd "$(dirname "$0")/.." && pwd)
 build=${LINKFEM_FUZZ_BUILD:-$src/build-fuzz}
 cxx=${CXX:-clang++}
@@ -24,20 +29,30 @@ $cxx $flags -o "$build/fuzz_deck" "$src/fuzz/fuzz_deck.cpp" "$src"/src/deck/*.cp
 # shellcheck disable=SC2086
 $cxx $flags -o "$build/fuzz_packing" "$src/fuzz/fuzz_packing.cpp" "$src/src/packing/packing_io.cpp" \
   "$src/src/packing/packing.cpp" $util
+case " $targets " in *" checkpoint "*)
+  lib=${LINKFEM_BUILD:-$src/build}
+  # shellcheck disable=SC2086
+  $cxx $flags -DLINKFEM_VERSION='"fuzz"' -I"$src" $(pkg-config --cflags PETSc hdf5-openmpi ompi-cxx) \
+    -o "$build/fuzz_checkpoint" "$src/fuzz/fuzz_checkpoint.cpp" "$src/src/output/hdf5_results.cpp" \
+    -L"$lib" -Wl,-rpath,"$lib" -llinkfem $(pkg-config --libs PETSc hdf5-openmpi ompi-cxx)
+  ;;
+esac
 
 status=0
-for target in deck packing; do
+for target in $targets; do
   corpus="$build/corpus_$target"
   mkdir -p "$corpus"
-  if [ $target = deck ]; then
-    seeds="$src/tests/bad_inputs/decks $src/inputs"
-  else
-    seeds="$src/tests/bad_inputs/packings $src/tests/data"
-  fi
+  case $target in
+    deck) seeds="$src/tests/bad_inputs/decks $src/inputs" ;;
+    packing) seeds="$src/tests/bad_inputs/packings $src/tests/data" ;;
+    # The target damages its own checkpoint; these seed each of its four modes.
+    checkpoint) seeds="$build/seeds_checkpoint"; mkdir -p "$seeds"
+      for m in 0 1 2 3; do printf "\\$(printf %o $m)\\377\\377\\0\\0" > "$seeds/mode$m"; done ;;
+  esac
   echo "fuzz_$target: ${seconds} s"
   # shellcheck disable=SC2086
-  "$build/fuzz_$target" -max_total_time="$seconds" -max_len=8192 -timeout=10 -rss_limit_mb=2048 \
-    -dict="$src/fuzz/$target.dict" -print_final_stats=1 -artifact_prefix="$build/crash-$target-" \
+  LINKFEM_FUZZ_SEEDS="$build/seeds_checkpoint" "$build/fuzz_$target" -max_total_time="$seconds" -max_len=$([ $target = checkpoint ] && echo 262144 || echo 8192) -timeout=10 -rss_limit_mb=2048 \
+    $([ -f "$src/fuzz/$target.dict" ] && echo "-dict=$src/fuzz/$target.dict") -print_final_stats=1 -artifact_prefix="$build/crash-$target-" \
     "$corpus" $seeds > "$build/fuzz_$target.log" 2>&1 || status=1
   grep -E "stat::number_of_executed_units|stat::peak_rss_mb|Done [0-9]+ runs|ERROR|SUMMARY" \
     "$build/fuzz_$target.log" || true

@@ -9,13 +9,18 @@ function(linkfem_bad_input name expect)
   linkfem_bad_command(${name} "${expect}" decks/${name}.in ${ARGN})
 endfunction()
 
-# Any command line (no deck, or a deck given with extra arguments).
-function(linkfem_bad_command name expect)
+# bad_input.NAME: `SCRIPT linkfem OUT EXPECT ARGS...` from this folder.
+function(linkfem_checked_run name script timeout expect)
   add_test(NAME bad_input.${name}
-           COMMAND ${LINKFEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.py ${LINKFEM_EXE}
+           COMMAND ${LINKFEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${LINKFEM_EXE}
                    ${CMAKE_CURRENT_BINARY_DIR}/out/${name} "${expect}" ${ARGN}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
-  set_tests_properties(bad_input.${name} PROPERTIES LABELS bad_input TIMEOUT 60)
+  set_tests_properties(bad_input.${name} PROPERTIES LABELS bad_input TIMEOUT ${timeout})
+endfunction()
+
+# Any command line (no deck, or a deck given with extra arguments).
+function(linkfem_bad_command name expect)
+  linkfem_checked_run(${name} expect_error.py 60 "${expect}" ${ARGN})
 endfunction()
 
 # ---- the deck's words: unknown names, with a suggestion
@@ -207,11 +212,7 @@ linkfem_bad_result(layers_not_linked
 
 # ---- accepted with a warning (exit status 0, "linkfem: warning: ..." on stderr)
 function(linkfem_warning name expect)
-  add_test(NAME bad_input.${name}
-           COMMAND ${LINKFEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/expect_warning.py ${LINKFEM_EXE}
-                   ${CMAKE_CURRENT_BINARY_DIR}/out/${name} "${expect}" ${ARGN}
-           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
-  set_tests_properties(bad_input.${name} PROPERTIES LABELS bad_input TIMEOUT 120)
+  linkfem_checked_run(${name} expect_warning.py 120 "${expect}" ${ARGN})
 endfunction()
 function(linkfem_warning_deck name expect)
   linkfem_warning(${name} "${expect}" decks/${name}.in -o ${CMAKE_CURRENT_BINARY_DIR}/out/${name})
