@@ -189,7 +189,16 @@ HomogenizationResult homogenize(const Model& model, HomogenizationOperators& ops
   lap("stress_recovery");
 
   if (count) {
-    res.zero_energy_modes = count_zero_energy_modes(ops.constrained_copy());
+    // MUMPS scales rows before it pivots, so a component whose diagonal is
+    // only rounding (the rotations when k_S = 0) would come out regular:
+    // those rows are counted as the modes they are, and prescribed in the copy.
+    PetscMat Kc = ops.constrained_copy();
+    const std::vector<PetscInt> loose = rows_without_stiffness(model, Kc);
+    long n_loose = long(loose.size());
+    MPI_Allreduce(MPI_IN_PLACE, &n_loose, 1, MPI_LONG, MPI_SUM, model.comm);
+    if (n_loose > 0) LF_PETSC(MatZeroRowsColumns(Kc, PetscInt(loose.size()), loose.data(), 1.0, nullptr, nullptr));
+    res.zero_energy_modes = count_zero_energy_modes(Kc);
+    if (res.zero_energy_modes >= 0) res.zero_energy_modes += n_loose;
     if (res.zero_energy_modes > 0) res.mechanism_particles = mechanism_particles(model, ksp, cons, 100);
     lap("mode_count");
   }

@@ -111,6 +111,15 @@ std::array<double, kDofsPerNode> mean_diagonal(const Model& m, Vec d) {
   return mean;
 }
 
+/// Per component, the scale it would have with the translations' stiffness:
+/// their largest mean diagonal, times R² for the rotations.
+std::array<double, kDofsPerNode> borrowed_scale(const Model& m, const std::array<double, kDofsPerNode>& mean) {
+  const double r0 = m.first_radius, translation = std::max({mean[0], mean[1], mean[2]});
+  std::array<double, kDofsPerNode> b{};
+  for (int k = 0; k < kDofsPerNode; ++k) b[k] = (k < 3 ? 1.0 : r0 * r0) * translation;
+  return b;
+}
+
 PetscVec diagonal_of(Mat K) {
   PetscVec d;
   LF_PETSC(MatCreateVecs(K, nullptr, d.out()));
@@ -118,6 +127,18 @@ PetscVec diagonal_of(Mat K) {
   return d;
 }
 }  // namespace
+
+std::vector<PetscInt> rows_without_stiffness(const Model& m, Mat K) {
+  PetscVec d = diagonal_of(K);
+  const std::array<double, kDofsPerNode> mean = mean_diagonal(m, d), borrowed = borrowed_scale(m, mean);
+  PetscInt lo = 0, hi = 0;
+  LF_PETSC(VecGetOwnershipRange(d, &lo, &hi));
+  const PetscInt control_lo = PetscInt(kDofsPerNode * m.control_node);
+  std::vector<PetscInt> rows;
+  for (PetscInt i = lo; i < hi && i < control_lo; ++i)
+    if (!(mean[i % kDofsPerNode] > kNegligibleStiffness * borrowed[i % kDofsPerNode])) rows.push_back(i);
+  return rows;
+}
 
 double stiffness_unit(const Model& m, Mat K) {
   const std::array<double, kDofsPerNode> mean = mean_diagonal(m, diagonal_of(K));
@@ -139,12 +160,9 @@ PetscVec stabilisation_shift(const Model& m, Mat K, const Constraints& c, double
   // normal of a link times its own branch, squared): a shift of ε times that
   // would amplify rounding by ~1e40. Such a component borrows the scale of the
   // translations, times the squared radius (a rotation's lever arm).
-  const double r0 = m.first_radius;
-  const double translation = std::max({mean[0], mean[1], mean[2]});
-  for (int k = 0; k < kDofsPerNode; ++k) {
-    const double borrowed = (k < 3 ? 1.0 : r0 * r0) * translation;
-    if (!(mean[k] > kNegligibleStiffness * borrowed)) mean[k] = borrowed > 0 ? borrowed : 1.0;
-  }
+  const std::array<double, kDofsPerNode> borrowed = borrowed_scale(m, mean);
+  for (int k = 0; k < kDofsPerNode; ++k)
+    if (!(mean[k] > kNegligibleStiffness * borrowed[k])) mean[k] = borrowed[k] > 0 ? borrowed[k] : 1.0;
   {
     PetscScalar* a;
     LF_PETSC(VecGetArray(d, &a));

@@ -59,6 +59,11 @@ PetscVec stabilisation_shift(const Model& m, Mat K, const Constraints& c, double
 /// component (k_S/k_N ≥ 1e-20 is still solved as itself) far more.
 constexpr double kNegligibleStiffness = 1e-24;
 
+/// This rank's rows of the DOF components of K that have no stiffness of their
+/// own (mean diagonal below kNegligibleStiffness of the borrowed scale: the
+/// rotations when k_S = 0): every such row is a zero-energy mode. Collective.
+std::vector<PetscInt> rows_without_stiffness(const Model& m, Mat K);
+
 /// The stiffness unit of K: the power of two nearest below the mean diagonal
 /// of its translation DOFs. Dividing K by it (exact in floating point) puts the
 /// solver's numbers near 1 whatever the units of k_N, A and L, so that a cell

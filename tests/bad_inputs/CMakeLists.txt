@@ -224,10 +224,8 @@ linkfem_warning_deck(warn_peak_first_step "the peak is at step 1, the first step
 linkfem_warning(warn_pack_not_converged "pack: the final relaxation stopped at its iteration limit"
   pack --n 64 --seed 1 --max-iterations 10 --out ${CMAKE_CURRENT_BINARY_DIR}/out/warn_pack_not_converged/p.txt)
 
-# ---- open: the link search (src/model/link_search.cpp) sizes its cell list by
-# the cell, so a large, nearly empty cell exhausts memory (exit status 2,
-# std::bad_alloc) instead of reporting that there are no links. Enable when the
-# cell list is bounded by the number of particles.
+# ---- a large, nearly empty cell: the link search's cell list must stay bounded
+# by the number of particles, and the deck is refused for having no links.
 linkfem_bad_input(huge_cell "decks/huge_cell.in:7:1: the packing has no load-carrying links")
 
 # ---- under MPI: only rank 0 reads the packing, yet every rank must stop with

@@ -362,6 +362,7 @@ TEST(Scale, CentralForceNetworkMatchesDenseReference) {
               r.constants.nu_avg, ref.nullity, r.zero_energy_modes);
   EXPECT_LT(rel(r.D, ref.D), 1e-8) << "PETSc D =\n" << r.D << "\ndense D =\n" << ref.D;
   EXPECT_LT(rel(r.D_love_weber, r.D), 1e-8);
+  EXPECT_EQ(r.zero_energy_modes, ref.nullity);  // every rotation, and the translations' own
   // The limit k_S → 0 from above is continuous: k_S/k_N = 1e-12 differs by O(1e-12).
   EXPECT_LT(rel(run(yade(100), 1.05, kN, 1e-12 * kN).D, r.D), 1e-8);
 }
