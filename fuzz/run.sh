@@ -11,7 +11,7 @@
 # The last lines of each log (build-fuzz/<target>.log) give the executions.
 # fuzz_checkpoint (the restart reader) links the Release library of
 # $LINKFEM_BUILD (default build/; make it first), with the reader itself
-# (src/output/hdf5_results.cpp) compiled instrumented.
+# (src/analysis/quasistatic_checkpoint.cpp) compiled instrumented.
 set -eu
 seconds=${1:-120}
 [ $# -gt 0 ] && shift
@@ -31,9 +31,12 @@ $cxx $flags -o "$build/fuzz_packing" "$src/fuzz/fuzz_packing.cpp" "$src/src/pack
   "$src/src/packing/packing.cpp" $util
 case " $targets " in *" checkpoint "*)
   lib=${LINKFEM_BUILD:-$src/build}
+  # The library's Eigen types are laid out for its -march=native (LINKFEM_NATIVE,
+  # the default): the target must see the same alignment.
+  native=$(grep -q "LINKFEM_NATIVE:BOOL=OFF" "$lib/CMakeCache.txt" 2>/dev/null || echo -march=native)
   # shellcheck disable=SC2086
-  $cxx $flags -DLINKFEM_VERSION='"fuzz"' -I"$src" $(pkg-config --cflags PETSc hdf5-openmpi ompi-cxx) \
-    -o "$build/fuzz_checkpoint" "$src/fuzz/fuzz_checkpoint.cpp" "$src/src/output/hdf5_results.cpp" \
+  $cxx $flags $native -DLINKFEM_VERSION='"fuzz"' -I"$src" $(pkg-config --cflags PETSc hdf5-openmpi ompi-cxx) \
+    -o "$build/fuzz_checkpoint" "$src/fuzz/fuzz_checkpoint.cpp" "$src/src/analysis/quasistatic_checkpoint.cpp" \
     -L"$lib" -Wl,-rpath,"$lib" -llinkfem $(pkg-config --libs PETSc hdf5-openmpi ompi-cxx)
   ;;
 esac
@@ -51,7 +54,9 @@ for target in $targets; do
   esac
   echo "fuzz_$target: ${seconds} s"
   # shellcheck disable=SC2086
-  LINKFEM_FUZZ_SEEDS="$build/seeds_checkpoint" "$build/fuzz_$target" -max_total_time="$seconds" -max_len=$([ $target = checkpoint ] && echo 262144 || echo 8192) -timeout=10 -rss_limit_mb=2048 \
+  # Open MPI and hwloc keep memory until exit (as in scripts/sanitize.sh): no leak check there.
+  leaks=$([ $target = checkpoint ] && echo detect_leaks=0 || echo detect_leaks=1)
+  ASAN_OPTIONS=${ASAN_OPTIONS:-$leaks} LINKFEM_FUZZ_SEEDS="$build/seeds_checkpoint" "$build/fuzz_$target" -max_total_time="$seconds" -max_len=$([ $target = checkpoint ] && echo 262144 || echo 8192) -timeout=10 -rss_limit_mb=2048 \
     $([ -f "$src/fuzz/$target.dict" ] && echo "-dict=$src/fuzz/$target.dict") -print_final_stats=1 -artifact_prefix="$build/crash-$target-" \
     "$corpus" $seeds > "$build/fuzz_$target.log" 2>&1 || status=1
   grep -E "stat::number_of_executed_units|stat::peak_rss_mb|Done [0-9]+ runs|ERROR|SUMMARY" \
