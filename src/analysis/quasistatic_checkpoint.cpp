@@ -27,6 +27,23 @@ std::vector<double> local_values(Vec v) {
   return out;
 }
 
+/// Closes what an error path left open in `f` (groups, datasets, attributes,
+/// types), then `f`: with objects open the MPI-IO driver keeps the file and
+/// its memory after H5Fclose, so a refused checkpoint would leave both behind.
+void close_all(hid_t f) {
+  const unsigned types = H5F_OBJ_DATASET | H5F_OBJ_GROUP | H5F_OBJ_DATATYPE | H5F_OBJ_ATTR;
+  const ssize_t n = H5Fget_obj_count(f, types);
+  std::vector<hid_t> ids(size_t(std::max<ssize_t>(n, 0)));
+  if (n > 0) H5Fget_obj_ids(f, types, size_t(n), ids.data());
+  for (const hid_t id : ids) {
+    const H5I_type_t t = H5Iget_type(id);
+    if (t == H5I_ATTR) H5Aclose(id);
+    else if (t == H5I_DATATYPE) H5Tclose(id);
+    else if (t == H5I_GROUP || t == H5I_DATASET) H5Oclose(id);
+  }
+  H5Fclose(f);
+}
+
 }  // namespace
 
 void write_checkpoint(const std::string& path, const CheckpointState& s, const std::string& deck_text) {
@@ -196,7 +213,7 @@ Checkpoint read_checkpoint(const std::string& path, const Model& m) {
       }
     }
   } catch (...) {
-    H5Fclose(f);
+    close_all(f);
     throw;
   }
   H5Fclose(f);

@@ -272,6 +272,33 @@ TEST(Hdf5Checkpoint, RefusesAFileThatIsNotACheckpoint) {
   }
 }
 
+// A checkpoint damaged inside a group (here: progress/step deleted) is refused
+// with the group open; the reader must close it, else the MPI-IO driver keeps
+// the file open, with its memory, after the refusal.
+TEST(Hdf5Checkpoint, RefusedCheckpointLeavesNoFileOpen) {
+  int size = 1;
+  MPI_Comm_size(PETSC_COMM_WORLD, &size);
+  if (size > 1) GTEST_SKIP() << "damages the file serially";
+  const ModelInput in = input();
+  Model m = build_model(in, PETSC_COMM_WORLD);
+  const fs::path dir = temp_dir("damaged");
+  const std::string path = (dir / "checkpoint.h5").string();
+  QuasiStaticSolver s(m, {});
+  s.run(segments(), [](const StepResult&) {}, nullptr);
+  write_checkpoint(path, s, kDeck);
+  {
+    const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    const hid_t g = H5Gopen2(f, "progress", H5P_DEFAULT);
+    ASSERT_GE(H5Adelete(g, "step"), 0);
+    H5Gclose(g);
+    H5Fclose(f);
+  }
+  ASSERT_EQ(H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_FILE), 0);
+  EXPECT_ANY_THROW(read_checkpoint(path, m));
+  EXPECT_EQ(H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_FILE), 0) << "the refused checkpoint is still open";
+}
+
 }  // namespace
 }  // namespace linkfem
 
