@@ -41,7 +41,7 @@ struct Direct {
 };
 
 /// K (all couplings), K_c (particle block, constrained) and P (stabilised) as
-/// separate matrices, as the homogenization made them before it kept one.
+/// separate matrices, each assembled on its own.
 Direct direct_matrices(const Model& m) {
   HistoryStore history(m);
   Assembler a(m, history);
@@ -52,6 +52,10 @@ Direct direct_matrices(const Model& m) {
   a.assemble(u, nullptr, d.K, TangentKind::Elastic);
   PetscMat Kp = a.create_matrix(Coupling::ParticlesOnly);
   a.assemble(u, nullptr, Kp, TangentKind::Elastic, Coupling::ParticlesOnly);
+  // In the stiffness unit, as the operators keep them (an exact power of two).
+  const double unit = stiffness_unit(m, d.K);
+  LF_PETSC(MatScale(d.K, 1.0 / unit));
+  LF_PETSC(MatScale(Kp, 1.0 / unit));
   d.cons = make_constraints(m, {0, 1, 2, 3, 4, 5}, d.K);
   d.Kc = constrained_copy(Kp, d.cons);
   d.P = stabilised_copy(m, d.K, d.Kc, d.cons, stabilization_from_options());
