@@ -29,6 +29,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_path(METIS_INCLUDE_DIR metis.h REQUIRED)
 find_library(METIS_LIBRARY metis REQUIRED)
 pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5-openmpi)
+find_package(ZLIB REQUIRED)  # compressed VTK output
 
 # Rooms of the core. Each is an OBJECT library so that tests of one room do not
 # need the others to compile; all of them together form liblinkfem.so (a shared
@@ -40,7 +41,7 @@ function(linkfem_room name)
   target_include_directories(${name} PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
     $<INSTALL_INTERFACE:include/linkfem>)
-  target_link_libraries(${name} PUBLIC Eigen3::Eigen PkgConfig::PETSC MPI::MPI_CXX PkgConfig::HDF5)
+  target_link_libraries(${name} PUBLIC Eigen3::Eigen PkgConfig::PETSC MPI::MPI_CXX PkgConfig::HDF5 ZLIB::ZLIB)
   target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${METIS_INCLUDE_DIR}>)
 endfunction()
 
@@ -53,6 +54,10 @@ target_compile_options(lf_packing PRIVATE -fno-math-errno)
 linkfem_room(lf_core src/registry/*.cpp src/model/*.cpp src/fem/*.cpp src/analysis/*.cpp
              src/output/*.cpp src/results/*.cpp src/app/*.cpp elements/*.cpp materials/*.cpp)
 target_link_libraries(lf_core PUBLIC lf_util lf_packing)
+include(GNUInstallDirs)
+# Where the end of a quasi-static run finds scripts/plot_crack.py (crack.png).
+target_compile_definitions(lf_core PRIVATE LINKFEM_SOURCE_SCRIPT_DIR="${PROJECT_SOURCE_DIR}/scripts"
+                           LINKFEM_INSTALLED_SCRIPT_DIR="${CMAKE_INSTALL_FULL_DATADIR}/linkfem/scripts")
 
 add_library(linkfem SHARED $<TARGET_OBJECTS:lf_util> $<TARGET_OBJECTS:lf_packing> $<TARGET_OBJECTS:lf_core>)
 target_include_directories(linkfem PUBLIC
@@ -60,6 +65,7 @@ target_include_directories(linkfem PUBLIC
   $<INSTALL_INTERFACE:include/linkfem>)
 target_link_libraries(linkfem PUBLIC Eigen3::Eigen PkgConfig::PETSC MPI::MPI_CXX PkgConfig::HDF5
                       ${METIS_LIBRARY} ${CMAKE_DL_LIBS})
+target_link_libraries(linkfem PRIVATE ZLIB::ZLIB)
 target_compile_definitions(linkfem PUBLIC LINKFEM_VERSION="${PROJECT_VERSION}")
 target_compile_definitions(lf_core PUBLIC LINKFEM_VERSION="${PROJECT_VERSION}")
 set_target_properties(linkfem PROPERTIES VERSION ${PROJECT_VERSION})
@@ -79,7 +85,6 @@ endif()
 # LinkFEMConfig.cmake under P, so that an outside project, e.g. a material
 # plug-in, does find_package(LinkFEM) and links LinkFEM::linkfem
 # (docs/writing-a-material.md).
-include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 set(LINKFEM_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/LinkFEM)
 set(LINKFEM_HDF5_PC hdf5-openmpi)
@@ -88,6 +93,8 @@ install(TARGETS linkfem EXPORT LinkFEMTargets LIBRARY DESTINATION ${CMAKE_INSTAL
 install(TARGETS linkfem_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY src/ DESTINATION include/linkfem FILES_MATCHING PATTERN "*.hpp")
 install(DIRECTORY elements materials DESTINATION include/linkfem FILES_MATCHING PATTERN "*.hpp")
+install(PROGRAMS scripts/plot_crack.py scripts/crack_planes.py scripts/h5_to_vtk.py
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/linkfem/scripts)
 install(EXPORT LinkFEMTargets NAMESPACE LinkFEM:: DESTINATION ${LINKFEM_CMAKE_DIR})
 configure_package_config_file(cmake/LinkFEMConfig.cmake.in ${PROJECT_BINARY_DIR}/LinkFEMConfig.cmake
                               INSTALL_DESTINATION ${LINKFEM_CMAKE_DIR})
@@ -101,3 +108,5 @@ find_package(Threads REQUIRED)
 target_link_libraries(linkfem PRIVATE Threads::Threads)  # util/triad.cpp (not exported: plug-ins do not need it)
 add_executable(linkfem_stream bench/stream.cpp)
 target_link_libraries(linkfem_stream PRIVATE linkfem Threads::Threads)
+add_executable(linkfem_bench_vtk bench/bench_vtk.cpp)
+target_link_libraries(linkfem_bench_vtk PRIVATE linkfem)

@@ -21,11 +21,12 @@ candidate that cuts the most damaged links is counted, those links are set
 aside, and the search is repeated on the rest until no candidate qualifies;
 a second plane of the same family thus needs links of its own.
 
-usage: crack_planes.py RUN_DIR|links_NNNNNN.vtu|results.h5 [--packing FILE | --cell L [Ly Lz]]
+usage: crack_planes.py RUN_DIR|results.h5|facets_NNNNNN.vtu [--packing FILE | --cell L [Ly Lz]]
                        [--step K] [--omega 0.9] [--bands [MAX_INDEX]] [--json]
-RUN_DIR: an output folder of `Analysis quasistatic` (its last vtk/links_*.vtu is read).
+RUN_DIR: an output folder of `Analysis quasistatic` (its results.h5 is read).
 results.h5: the run's HDF5 results (docs/hdf5.md), step K (default: the last);
-the cell comes from the file.
+the cell comes from the file. facets_NNNNNN.vtu (the run's VTK output) needs
+the cell (--packing or --cell).
 
 The plane search tries every damaged link's midpoint on every family: fine for
 cells of 10^3-10^4 particles. For larger ones, --bands instead measures how the
@@ -39,7 +40,6 @@ import itertools
 import json
 import os
 import sys
-import xml.etree.ElementTree as ET
 
 import numpy as np
 
@@ -51,32 +51,47 @@ FAMILIES = [f for f in itertools.product((-1, 0, 1), repeat=3)
 
 def read_links_vtu(path):
     """Link start points a, branch vectors b (end - start, through the periodic
-    image) and omega from a links_*.vtu of the quasi-static analysis."""
-    root = ET.parse(path).getroot()
-    arrays = {d.get("Name"): np.array(d.text.split(), dtype=float) for d in root.iter("DataArray") if d.text}
-    pts = arrays["position"].reshape(-1, 2, 3)
-    return pts[:, 0, :], pts[:, 1, :] - pts[:, 0, :], arrays["omega"]
+    image) and the damage from a facets_*.vtu of the quasi-static analysis
+    (each facet polygon is centred at its link's midpoint; cell data normal,
+    length, damage), read with VTK (python3-vtk9)."""
+    import vtk
+    from vtk.util.numpy_support import vtk_to_numpy
+    r = vtk.vtkXMLUnstructuredGridReader()
+    r.SetFileName(path)
+    r.Update()
+    g = r.GetOutput()
+    cd = g.GetCellData()
+    if g.GetNumberOfCells() == 0 or cd.GetArray("damage") is None:
+        raise OSError(f"{path}: not a facets file of the quasi-static analysis")
+    pts = vtk_to_numpy(g.GetPoints().GetData()).astype(float).reshape(g.GetNumberOfCells(), -1, 3)
+    b = vtk_to_numpy(cd.GetArray("normal")) * vtk_to_numpy(cd.GetArray("length"))[:, None]
+    return pts.mean(axis=1) - 0.5 * b, b, vtk_to_numpy(cd.GetArray("damage"))
 
 
-def last_links_file(run_dir):
-    vtk = os.path.join(run_dir, "vtk")
-    files = sorted(f for f in os.listdir(vtk) if f.startswith("links_") and f.endswith(".vtu"))
-    if not files:
-        raise FileNotFoundError(f"no vtk/links_*.vtu in {run_dir}")
-    return os.path.join(vtk, files[-1])
+def run_results(run_dir):
+    """The results.h5 of a quasi-static run's output folder."""
+    path = os.path.join(run_dir, "results.h5")
+    if not os.path.exists(path):
+        raise FileNotFoundError(f"no results.h5 in {run_dir}")
+    return path
 
 
 def read_links_h5(path, step=None):
     """As read_links_vtu, from a results.h5 (docs/hdf5.md) at `step` (default:
-    the last), and the cell."""
+    the last), and the cell. The damage is the file's per-step `damage` (what
+    the material reports), or, in files without it, the history column omega."""
     import h5py
     with h5py.File(path, "r") as f:
         cell = np.array(f.attrs["cell"], dtype=float)
         step = int(f.attrs["last_step"]) if step is None else step
         x, ends, shift = f["nodes/x"][:], f["links/nodes"][:], f["links/shift"][:]  # ends: rows of nodes
-        names = f["links"].attrs["history_names_1"]
-        names = (names.decode() if isinstance(names, bytes) else str(names)).split(",")
-        omega = f[f"steps/{step:06d}/history"][:, names.index("omega")]
+        g = f[f"steps/{step:06d}"]
+        if "damage" in g:
+            omega = g["damage"][:]
+        else:
+            names = f["links"].attrs["history_names_1"]
+            names = (names.decode() if isinstance(names, bytes) else str(names)).split(",")
+            omega = g["history"][:, names.index("omega")]
     a = x[ends[:, 0]]
     return a, x[ends[:, 1]] + shift * cell - a, omega, cell, step
 
@@ -152,7 +167,7 @@ def find_crack_planes(a, b, omega, cell, omega_min=0.9, coverage=0.5):
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("source", help="output folder of a quasi-static run, a links_*.vtu, or a results.h5")
+    ap.add_argument("source", help="output folder of a quasi-static run, its results.h5, or a facets_*.vtu")
     g = ap.add_mutually_exclusive_group()
     g.add_argument("--packing", help="packing file with the '# cell' line")
     g.add_argument("--cell", type=float, nargs="+", help="cell edge length(s)")
@@ -162,18 +177,19 @@ def main(argv=None):
                     help="report the damage concentration per lattice family instead of searching planes")
     ap.add_argument("--json", action="store_true")
     o = ap.parse_args(argv)
-    if o.source.endswith(".h5"):
+    if not o.source.endswith(".vtu"):
+        source = o.source if o.source.endswith(".h5") else run_results(o.source)
         try:
-            a, b, omega, cell, step = read_links_h5(o.source, o.step)
+            a, b, omega, cell, step = read_links_h5(source, o.step)
         except (OSError, KeyError, ValueError) as e:
-            sys.exit(f"crack_planes.py: {o.source}: not a LinkFEM results file with step "
-                     f"{o.step if o.step is not None else '(last)'} and links with omega ({e})")
-        path = f"{o.source} step {step}"
+            sys.exit(f"crack_planes.py: {source}: not a LinkFEM results file with step "
+                     f"{o.step if o.step is not None else '(last)'} and the links' damage ({e})")
+        path = f"{source} step {step}"
     else:
         if not (o.packing or o.cell):
             ap.error("the cell is needed: --packing FILE or --cell L [Ly Lz]")
         cell = cell_of_packing(o.packing) if o.packing else np.resize(np.array(o.cell), 3)
-        path = o.source if o.source.endswith(".vtu") else last_links_file(o.source)
+        path = o.source
         a, b, omega = read_links_vtu(path)
     if o.bands is not None:
         bands = damage_bands(a, b, omega, cell, o.omega, o.bands)

@@ -2,7 +2,8 @@
 # Install the Debian 12 packages LinkFEM needs, only those that are missing.
 set -euo pipefail
 pkgs=(build-essential cmake pkg-config petsc-dev libeigen3-dev libmetis-dev libhdf5-openmpi-dev
-      libopenmpi-dev openmpi-bin libgtest-dev python3 python3-numpy python3-matplotlib python3-h5py)
+      libopenmpi-dev openmpi-bin libgtest-dev zlib1g-dev python3 python3-numpy python3-matplotlib python3-h5py
+      python3-vtk9)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

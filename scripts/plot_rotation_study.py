@@ -22,7 +22,6 @@ import os
 import re
 import subprocess
 import sys
-import xml.etree.ElementTree as ET
 
 import matplotlib
 
@@ -74,13 +73,6 @@ def read_steps(path):
     return {k: np.array([float(r[k]) for r in rows]) for k in rows[0] if k != "control"}
 
 
-def last_links(d):
-    vtk = os.path.join(d, "vtk")
-    files = sorted(f for f in os.listdir(vtk) if f.startswith("links"))
-    root = ET.parse(os.path.join(vtk, files[-1])).getroot()
-    return {a.get("Name"): np.array(a.text.split(), dtype=float) for a in root.iter("DataArray") if a.text}
-
-
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--linkfem", help="the linkfem executable (not needed with --plot-only)")
@@ -125,12 +117,12 @@ def main():
                 "n_broken_end": int(s["n_broken"][-1]), "n_damaged_end": int(s["n_damaged"][-1]),
             }
             try:
-                planes = crack_planes.find_crack_planes(*crack_planes.read_links_vtu(crack_planes.last_links_file(d)),
-                                                        cell)
+                planes = crack_planes.find_crack_planes(
+                    *crack_planes.read_links_h5(crack_planes.run_results(d))[:3], cell)
                 summary[f"{mode}_{ang:g}"]["crack_planes"] = len(planes)
                 summary[f"{mode}_{ang:g}"]["crack_plane_families"] = [
                     "({} {} {})".format(*p["family"]) for p in planes]
-            except (OSError, ET.ParseError):
+            except (OSError, KeyError):
                 pass
             ax.plot(s["E_load"] * 1e3, s["S_load"] * 1e5, label=f"{ang:g}°")
         ax.set_xlabel("driven strain ε'  [1e-3]" if mode == "tension" else "driven shear γ'  [1e-3]")
@@ -145,11 +137,10 @@ def main():
         for ang in (a.angles[0], a.angles[-1]):
             d = os.path.join(a.out, f"{mode}_{ang:g}")
             try:
-                L = last_links(d)
-            except (OSError, IndexError, ET.ParseError):
+                a0, b0, om = crack_planes.read_links_h5(crack_planes.run_results(d))[:3]
+            except (OSError, KeyError):
                 continue
-            pts = L["position"].reshape(-1, 2, 3)
-            om = L["omega"]
+            pts = np.stack([a0, a0 + b0], axis=1)
             fig = plt.figure(figsize=(5.5, 5))
             ax3 = fig.add_subplot(projection="3d")
             for p, w in zip(pts, om):

@@ -13,10 +13,12 @@
 #include "analysis/quasistatic.hpp"
 #include "analysis/quasistatic_checkpoint.hpp"
 #include "analysis/quasistatic_load.hpp"
+#include "analysis/quasistatic_report.hpp"
 #include "analysis/quasistatic_solution.hpp"
 #include "fem/linear_solver.hpp"
 #include "model/model.hpp"
 #include "model/model_input.hpp"
+#include "output/crack_picture.hpp"
 #include "output/hdf5_results.hpp"
 #include "output/steps_csv.hpp"
 #include "output/vtk_writer.hpp"
@@ -85,6 +87,9 @@ ParamSpec params() {
          "the driven strain throughout); strain: always the driven strain")
       .text("auto");
   s.integer("vtk_every", "VTK output every this many steps (0: only the last step; -1: none)").min(-1).value(0);
+  s.word("vtk_format", {"zlib", "raw", "ascii"},
+         "encoding of the VTK files: appended binary, zlib-compressed (zlib) or not (raw), or ascii (slow, large)")
+      .text("zlib");
   s.integer("checkpoint_every", "OUTDIR/checkpoint.h5 every this many steps and at the end (0: none)")
       .min(0)
       .value(1);
@@ -138,20 +143,18 @@ class SignalGuard {
 
 class QuasiStaticRunner : public AnalysisRunner {
  public:
-  QuasiStaticRunner(QuasiStaticSettings s, std::vector<LoadSegment> segs, long vtk_every, long checkpoint_every)
-      : settings_(s), segments_(std::move(segs)), vtk_every_(vtk_every), checkpoint_every_(checkpoint_every) {}
+  QuasiStaticRunner(QuasiStaticSettings s, std::vector<LoadSegment> segs, long vtk_every, VtkEncoding vtk_format,
+                    long checkpoint_every)
+      : settings_(s),
+        segments_(std::move(segs)),
+        vtk_every_(vtk_every),
+        vtk_format_(vtk_format),
+        checkpoint_every_(checkpoint_every) {}
 
   int run(RunContext& ctx) override {
     settings_.stabilization = stabilization_from_options();
     const SignalGuard signals;
     QuasiStaticSolver solver(ctx.model, settings_);
-    // Rejected attempts (with the SNES/KSP reasons in words, or what was not
-    // finite) go into the step table as they happen.
-    solver.set_notice([&](const std::string& line) {
-      if (!ctx.root) return;
-      std::printf("%s\n", line.c_str());
-      std::fflush(stdout);
-    });
     const std::filesystem::path out(ctx.output_dir);
     // Restart (linkfem DECK --restart FILE.h5): the state of the checkpointed
     // step, read before this run writes its own checkpoint.
@@ -190,26 +193,23 @@ class QuasiStaticRunner : public AnalysisRunner {
       }
     }
     std::unique_ptr<VtkSeries> vtk;
-    if (vtk_every_ >= 0) vtk = std::make_unique<VtkSeries>(ctx.model, ctx.output_dir, ctx.root);
-    if (ctx.root) {
-      std::printf("quasistatic: %ld particles, %ld links, %zu load segment(s), %s\n", long(ctx.model.stats.n_particles),
-                  long(ctx.model.stats.n_links), segments_.size(), solver.solver_description().c_str());
-      if (resume_step > 0)
-        std::printf("restart: continuing after step %ld of %s%s\n", resume_step, restart.c_str(), restart_rows.c_str());
-      std::printf("%6s %3s %14s %14s %4s %4s %8s %3s %s\n", "step", "seg", "E_load", "S_load", "its", "kits",
-                  "damaged", "cut", "ctl");
-      std::fflush(stdout);
-    }
+    if (vtk_every_ >= 0)
+      vtk = std::make_unique<VtkSeries>(ctx.model, ctx.output_dir, ctx.root, vtk_format_, resume_step);
+    QuasiStaticReport report(ctx.root, (out / "solver.log").string(), segments_, resume_step > 0);
+    // Rejected attempts (with the SNES/KSP reasons in words, or what was not
+    // finite): into solver.log as they happen, summarised per step on stdout.
+    solver.set_notice([&](const std::string& line) { report.notice(line); });
+    report.line("quasistatic: " + std::to_string(ctx.model.stats.n_particles) + " particles, " +
+                std::to_string(ctx.model.stats.n_links) + " links, " + std::to_string(segments_.size()) +
+                " load segment(s), " + solver.solver_description());
+    if (resume_step > 0)
+      report.line("restart: continuing after step " + std::to_string(resume_step) + " of " + restart + restart_rows);
     long last_vtk = -1;
     CommittedSolution solution;  // what the writers see of the solver
     auto on_step = [&](const StepResult& r) {
-      if (ctx.root) {
-        csv->write(r);
-        std::printf("%6ld %3d %14.6e %14.6e %4d %4d %8ld %3d %s\n", r.step, r.segment, r.E_load, r.S_load,
-                    r.snes_its, r.ksp_its, r.n_damaged, r.cuts, r.dissipation_control ? "D" : "E");
-        std::fflush(stdout);
-      }
       if (std::abs(r.S_load) > std::abs(peak.S_load)) peak = r;
+      if (ctx.root) csv->write(r);
+      report.step(r, std::abs(peak.S_load));
       last = r;
       solution.capture(solver);
       if (vtk && vtk_every_ > 0 && r.step % vtk_every_ == 0) {
@@ -241,6 +241,10 @@ class QuasiStaticRunner : public AnalysisRunner {
       vtk->write(solution.view(), last.step);
     }
     if (vtk) vtk->finish();
+    report.finish();
+    h5.close();  // the crack picture reads it
+    const std::string crack = (out / "crack.png").string();
+    const bool picture = ctx.root && last.n_broken > 0 && !signal_ && draw_crack_picture(h5.path(), crack);
     if (ctx.root) {
       std::printf("peak: S_load = %.6e at E_load = %.6e (step %ld); end: w_ext = %.6e, dissipated = %.6e\n",
                   peak.S_load, peak.E_load, peak.step, last.w_ext, last.dissipated);
@@ -256,6 +260,7 @@ class QuasiStaticRunner : public AnalysisRunner {
       }
       if (outcome == QuasiStaticOutcome::Stopped) std::printf("stopped: %s\n", message.c_str());
       if (outcome == QuasiStaticOutcome::Separated) std::printf("%s\n", message.c_str());
+      if (picture) std::printf("crack picture: %s (%ld broken links)\n", crack.c_str(), last.n_broken);
       std::printf("results: %s\n", (out / "steps.csv").string().c_str());
       std::fflush(stdout);
       if (outcome == QuasiStaticOutcome::StepTooSmall)
@@ -270,6 +275,7 @@ class QuasiStaticRunner : public AnalysisRunner {
   QuasiStaticSettings settings_;
   std::vector<LoadSegment> segments_;
   long vtk_every_;
+  VtkEncoding vtk_format_;
   long checkpoint_every_;
   int signal_ = 0;
 };
@@ -299,7 +305,10 @@ std::unique_ptr<AnalysisRunner> prepare(const ModelInput& in) {
   s.separated_ratio = p.real("separated_ratio");
   s.dissipation_after_peak = p.string("control") == "auto";  // (not with IMPL-EX: QuasiStaticSolver)
   auto segs = parse_load_records(in.analysis_records, p.record_loc());
-  return std::make_unique<QuasiStaticRunner>(s, std::move(segs), p.integer("vtk_every"), p.integer("checkpoint_every"));
+  const std::string& vf = p.string("vtk_format");
+  const VtkEncoding vtk_format = vf == "ascii" ? VtkEncoding::Ascii : vf == "raw" ? VtkEncoding::Raw : VtkEncoding::Zlib;
+  return std::make_unique<QuasiStaticRunner>(s, std::move(segs), p.integer("vtk_every"), vtk_format,
+                                             p.integer("checkpoint_every"));
 }
 
 }  // namespace

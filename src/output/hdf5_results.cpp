@@ -11,6 +11,7 @@
 #include "elements/particle_link.hpp"
 #include "output/facets.hpp"
 #include "output/hdf5_io.hpp"
+#include "output/xdmf_writer.hpp"
 
 namespace linkfem {
 
@@ -54,13 +55,18 @@ void write_model(hid_t f, const Model& m, const std::string& deck_text, const st
   write_rows(g, "particle_index", np, kOneD, b, e - b, pi.data());
   write_rows(g, "x", np, 3, b, e - b, x.data());
   write_rows(g, "radius", np, kOneD, b, e - b, rad.data());
+  std::vector<std::int64_t> vertex(e - b);
+  for (hsize_t n = b; n < e; ++n) vertex[n - b] = std::int64_t(n);
+  write_rows(g, "vertex", np, kOneD, b, e - b, vertex.data());  // XDMF's Polyvertex connectivity
   H5Gclose(g);
 
   hsize_t nl = 0;
   const hsize_t off = link_offset(m, &nl), ml = m.links.size();
   std::vector<std::int64_t> gid, ends, nodes, shift, mat;
-  std::vector<double> area, length;
+  std::vector<double> area, length, normal;
   for (const auto& l : m.links) {
+    const Vec3 eN = l.element->link().frame().row(0).transpose();
+    normal.insert(normal.end(), eN.data(), eN.data() + 3);
     const auto nd = l.element->nodes();
     gid.push_back(l.global_id);
     ends.insert(ends.end(), {m.particle(nd[0]), m.particle(nd[1])});
@@ -79,6 +85,7 @@ void write_model(hid_t f, const Model& m, const std::string& deck_text, const st
   write_rows(lg, "material_id", nl, kOneD, off, ml, mat.data());
   write_rows(lg, "area", nl, kOneD, off, ml, area.data());
   write_rows(lg, "length", nl, kOneD, off, ml, length.data());
+  write_rows(lg, "normal", nl, 3, off, ml, normal.data());
   write_facets(lg, m, nl, off);
   for (const auto& [id, slot] : m.materials) {
     std::string names;
@@ -148,11 +155,31 @@ std::string step_name(long step) {
   return buf;
 }
 
+/// What the XDMF description needs to know of the file.
+XdmfLayout xdmf_layout(const Model& m, const std::string& path) {
+  XdmfLayout l;
+  l.h5_name = std::filesystem::path(path).filename().string();
+  l.n_particles = long(m.n_particle_nodes);
+  hsize_t nl = 0;
+  link_offset(m, &nl);
+  l.n_links = long(nl);
+  l.facet_vertices = kFacetVertices;
+  l.history_columns.assign(history_columns(m), "");
+  for (const auto& [id, slot] : m.materials) {
+    const auto names = slot.material->history_names();
+    for (size_t c = 0; c < names.size(); ++c)
+      l.history_columns[c] = l.history_columns[c].empty() || l.history_columns[c] == names[c]
+                                 ? names[c]
+                                 : "history_" + std::to_string(c);
+  }
+  return l;
+}
+
 }  // namespace
 
 Hdf5Results::Hdf5Results(const Model& model, const std::string& path, const std::string& deck_text,
                          const std::string& deck_path, long resume_step)
-    : model_(model) {
+    : model_(model), path_(path) {
   if (resume_step > 0) {
     // Go on in the file of the interrupted run when it holds this model.
     int exists = model.rank() == 0 && std::filesystem::exists(path);
@@ -184,6 +211,7 @@ Hdf5Results::Hdf5Results(const Model& model, const std::string& path, const std:
         write_attr(file_, "last_step", resume_step);
         write_attr(file_, "restarted_deck_text", deck_text);
         H5Fflush(file_, H5F_SCOPE_GLOBAL);
+        start_xdmf();
         return;
       }
       if (file_ >= 0) H5Fclose(file_);
@@ -193,10 +221,21 @@ Hdf5Results::Hdf5Results(const Model& model, const std::string& path, const std:
   write_model(file_, model, deck_text, deck_path);
   if (resume_step > 0) write_attr(file_, "first_step", resume_step + 1);
   H5Fflush(file_, H5F_SCOPE_GLOBAL);
+  start_xdmf();
 }
 
-Hdf5Results::~Hdf5Results() {
+void Hdf5Results::start_xdmf() {
+  XdmfLayout layout = xdmf_layout(model_, path_);  // collective (the link count)
+  if (model_.rank() == 0)
+    xdmf_ = std::make_unique<XdmfSeries>(std::filesystem::path(path_).replace_extension(".xmf").string(),
+                                         std::move(layout), steps_);
+}
+
+Hdf5Results::~Hdf5Results() { close(); }
+
+void Hdf5Results::close() {
   if (file_ >= 0) H5Fclose(file_);
+  file_ = -1;
 }
 
 void Hdf5Results::write_step(const SolutionView& s, const StepResult& r) {
@@ -240,6 +279,7 @@ void Hdf5Results::write_step(const SolutionView& s, const StepResult& r) {
   H5Fflush(file_, H5F_SCOPE_GLOBAL);
   while (!steps_.empty() && steps_.back() >= r.step) steps_.pop_back();
   steps_.push_back(r.step);
+  if (xdmf_) xdmf_->add_step(r.step);
 }
 
 }  // namespace linkfem

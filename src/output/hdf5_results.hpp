@@ -4,11 +4,13 @@
 /// links, facet polygons), provenance (deck text, version) and one group per
 /// committed step (particle displacements and rotations; per link the history,
 /// damage, broken flag, stress and displacement jump), plus the macroscopic
-/// history (/macro, one dataset per field of results/step_result.hpp). Each
+/// history (/macro, one dataset per field of results/step_result.hpp); and
+/// OUTDIR/results.xmf (output/xdmf_writer.hpp) describing it for ParaView. Each
 /// rank writes its own rows (its nodes, contiguous in node order; its links,
 /// in rank order with their global ids).
 #include <hdf5.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -16,6 +18,8 @@
 #include "results/step_result.hpp"
 
 namespace linkfem {
+
+class XdmfSeries;
 
 class Hdf5Results {
  public:
@@ -33,13 +37,20 @@ class Hdf5Results {
   /// and the file is flushed.
   void write_step(const SolutionView& s, const StepResult& r);
 
+  /// Collective: close the file (no more write_step()); the destructor does it too.
+  void close();
+  const std::string& path() const { return path_; }
+
   /// The steps the file holds, in order (on all ranks).
   const std::vector<long>& steps() const { return steps_; }
 
  private:
   const Model& model_;
+  std::string path_;
   hid_t file_ = -1;
   std::vector<long> steps_;
+  std::unique_ptr<XdmfSeries> xdmf_;  ///< results.xmf beside the file (rank 0)
+  void start_xdmf();
 };
 
 }  // namespace linkfem

@@ -22,7 +22,7 @@ const char* const kVoigt[6] = {"xx", "yy", "zz", "yz", "zx", "xy"};
 
 const StepField kFields[] = {
     {"step", 1, K::Integer, 0, "committed step number (1, 2, …)", LF_SCALAR(step, long)},
-    {"segment", 1, K::Integer, 0, "0-based index of the load segment", LF_SCALAR(segment, int)},
+    {"segment", 1, K::Integer, 0, "load segment (1, 2, …)", LF_SCALAR(segment, int)},
     {"E", 6, K::Real, 12, "macroscopic strain, global frame, engineering shear", LF_VOIGT(E)},
     {"S", 6, K::Real, 12, "macroscopic stress, global frame (units of k_N)", LF_VOIGT(S)},
     {"E_load", 1, K::Real, 12, "driven strain component in the load frame", LF_SCALAR(E_load, double)},

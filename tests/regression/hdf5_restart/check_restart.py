@@ -12,10 +12,11 @@ under dissipation control and the test stays short.
      half-way through the rest, and restarted again from the checkpoint left
      behind: steps.csv holds every row of the uninterrupted run, to 1e-10
      relative (in practice identical), and results.h5 all its steps;
-  3. scripts/h5_to_vtk.py: the VTK files it makes from results.h5 hold the
-     arrays of the VTK files the run wrote itself at its last step
-     (displacement, rotation, omega, kappa, the link end points), to the 9
-     digits that the run's VTK files print.
+     The .pvd collections and results.xmf of the restarted folder list the
+     steps of both runs.
+  3. scripts/h5_to_vtk.py: the VTK files it makes from results.h5, read with
+     VTK's reader (python3-vtk9), hold the arrays of the VTK files the run
+     wrote itself at its last step, by the same names, to 1e-8.
 usage: check_restart.py LINKFEM DATA_DIR OUT_DIR"""
 import csv
 import os
@@ -117,15 +118,15 @@ worst, where = same_rows(part, full[:K])
 ok &= check("steps before the stop = full run", worst == 0, f"max rel diff {worst:.1e} {where}")
 checkpoint = os.path.join(stop, "checkpoint.h5")
 K2 = (K + n) // 2
-p = subprocess.Popen([exe, deck, "-o", stop, "--restart", checkpoint], stdout=subprocess.PIPE,
-                     stderr=subprocess.STDOUT, text=True)
-for line in p.stdout:  # the step table: kill once step K2 is printed (its checkpoint may be half written)
-    w = line.split()
-    if len(w) > 3 and w[0].isdigit() and int(w[0]) >= K2:
+p = subprocess.Popen([exe, deck, "-o", stop, "--restart", checkpoint], stdout=subprocess.DEVNULL,
+                     stderr=subprocess.STDOUT)
+steps_csv = os.path.join(stop, "steps.csv")
+while p.poll() is None:  # kill once step K2 is in steps.csv (its checkpoint may be half written)
+    if os.path.exists(steps_csv) and len(rows(steps_csv)) >= K2:
         p.send_signal(signal.SIGKILL)
         break
+    time.sleep(0.02)
 p.wait()
-p.stdout.close()
 ok &= check("killed", p.returncode == -signal.SIGKILL, f"return code {p.returncode}")
 with h5py.File(checkpoint, "r") as f:
     k = int(f["progress"].attrs["step"][0])
@@ -141,23 +142,44 @@ with h5py.File(os.path.join(stop, "results.h5"), "r") as f:
     dS = np.abs(f["macro/S"][:] - S).max() / np.abs(S).max() if f["macro/S"].shape == S.shape else float("inf")
     ok &= check("results.h5 of the restarted runs", int(f.attrs["last_step"]) == n and dS < 1e-11, f"rel {dS:.1e}")
 
-# 3. VTK from the results file against the run's own VTK output.
+# The VTK collections of the restarted folder list the stopped run's file
+# (its last step, K) as well as the restart's (the last step).
 import xml.etree.ElementTree as ET  # noqa: E402
+
+for kind in ("particles", "facets"):
+    listed = [int(d.get("timestep")) for d in ET.parse(os.path.join(stop, f"{kind}.pvd")).getroot().iter("DataSet")]
+    ok &= check(f"{kind}.pvd covers the whole run", listed == [K, n], f"steps {listed}")
+times = [int(t.get("Value")) for t in ET.parse(os.path.join(stop, "results.xmf")).getroot().iter("Time")]
+ok &= check("results.xmf covers the whole run", times == list(range(1, n + 1)), f"{len(times)} times, {n} steps")
+
+# 3. VTK from the results file against the run's own VTK output, both read
+# with VTK's own reader: the same arrays by name, equal to the printed digits.
+import vtk  # noqa: E402  (python3-vtk9)
+from vtk.util.numpy_support import vtk_to_numpy  # noqa: E402
 
 subprocess.run([sys.executable, os.path.join(os.path.dirname(__file__), "..", "..", "..", "scripts", "h5_to_vtk.py"),
                 os.path.join(out, "full", "results.h5"), str(n)], check=True)
 
 
 def arrays(path):
-    root = ET.parse(path).getroot()
-    return {a.get("Name"): np.array(a.text.split(), dtype=float) for a in root.iter("DataArray") if a.text}
+    r = vtk.vtkXMLUnstructuredGridReader()
+    r.SetFileName(path)
+    r.Update()
+    g = r.GetOutput()
+    out = {"position": vtk_to_numpy(g.GetPoints().GetData())}
+    for data in (g.GetPointData(), g.GetCellData()):
+        for i in range(data.GetNumberOfArrays()):
+            out[data.GetArrayName(i)] = vtk_to_numpy(data.GetArray(i))
+    return out
 
 
-for kind, names in (("particles", ("displacement", "rotation")), ("links", ("omega", "kappa", "position"))):
+for kind in ("particles", "facets"):
     mine = arrays(os.path.join(out, "full", "vtk_h5", f"{kind}_{n:06d}.vtu"))
     theirs = arrays(os.path.join(out, "full", "vtk", f"{kind}_{n:06d}.vtu"))
-    for name in names:
-        a, b = mine[name], theirs[name]
+    ok &= check(f"h5_to_vtk {kind}: the run's array names", sorted(mine) == sorted(theirs),
+                f"{sorted(mine)} / {sorted(theirs)}")
+    for name in sorted(set(mine) & set(theirs)):
+        a, b = mine[name].astype(float), theirs[name].astype(float)
         err = np.abs(a - b).max() / max(np.abs(b).max(), 1e-300) if a.shape == b.shape else float("inf")
         ok &= check(f"h5_to_vtk {kind} {name}", err < 1e-8, f"max diff / max = {err:.1e}")
 sys.exit(0 if ok else 1)

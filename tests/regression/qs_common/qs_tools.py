@@ -1,13 +1,11 @@
 """Helpers of the quasi-static regression cases: run linkfem, read steps.csv,
-read the homogenization JSON, the links' own damage dissipation from the last
-VTK links file. Only the standard library and numpy."""
+read the homogenization JSON, the links' own damage dissipation at the last
+step of results.h5 (numpy, h5py)."""
 import csv
 import json
-import math
 import os
 import subprocess
 import sys
-import xml.etree.ElementTree as ET
 
 import numpy as np
 
@@ -95,16 +93,13 @@ def damage_dissipation(k, kn, eps0, epsf, samples=20001):
 
 
 def links_damage_dissipation(outdir, packing, kn, eps0, epsf):
-    """sum over links A L D(kappa) / V at the last VTK links file of the run in
-    outdir/qs/vtk (A = pi R^2 of the packing's first radius, V the cell volume)."""
-    with open(packing) as f:
-        C = [float(v) for v in f.readline().split()[2:5]]
-        R = float(f.readline().split()[3])
-    vtk = os.path.join(outdir, "qs", "vtk")
-    last = sorted(v for v in os.listdir(vtk) if v.startswith("links"))[-1]
-    root = ET.parse(os.path.join(vtk, last)).getroot()
-    arrays = {a.get("Name"): np.array(a.text.split(), dtype=float) for a in root.iter("DataArray") if a.text}
-    pts = arrays["position"].reshape(-1, 2, 3)
-    L = np.linalg.norm(pts[:, 1] - pts[:, 0], axis=1)
-    A = math.pi * R * R
-    return sum(A * l * damage_dissipation(k, kn, eps0, epsf) for l, k in zip(L, arrays["kappa"])) / (C[0] * C[1] * C[2])
+    """sum over links A L D(kappa) / V at the last step of the run's
+    outdir/qs/results.h5 (kappa: the history column of that name; A, L and V
+    from the file)."""
+    import h5py
+    with h5py.File(os.path.join(outdir, "qs", "results.h5"), "r") as f:
+        names = f["links"].attrs["history_names_1"]
+        names = (names.decode() if isinstance(names, bytes) else str(names)).split(",")
+        kappa = f[f"steps/{int(f.attrs['last_step']):06d}/history"][:, names.index("kappa")]
+        A, L, V = f["links/area"][:], f["links/length"][:], float(f.attrs["volume"][0])
+    return sum(a * l * damage_dissipation(k, kn, eps0, epsf) for a, l, k in zip(A, L, kappa)) / V
