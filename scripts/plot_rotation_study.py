@@ -6,8 +6,8 @@ the load against the cell) in uniaxial tension and in pure shear, and writes
   OUT/summary.json (elastic slope, peak, strain at peak, post-peak energy, links
     broken, crack planes at the end (scripts/crack_planes.py) per case), and the PNGs
   FIGS/rotation_tension.png, FIGS/rotation_shear.png (curves, like figs. 18, 20),
-  FIGS/rotation_damage_<mode>_<angle>.png (links with omega > 0.9 at the end of the
-    run, 3-D, like figs. 19, 21) for the first and last angle;
+  FIGS/rotation_damage_<mode>_<angle>.png (the broken facets at the end of the run,
+    scripts/plot_crack.py, like figs. 19, 21) for the first and last angle;
   --suffix S names them rotation_tension<S>.png, ... (a second set, e.g. another N).
 usage: plot_rotation_study.py --linkfem EXE [--out DIR] [--figures DIR] [--angles 0 15 30 45]
        [--packing FILE] [--steps N] [--tension-strain E] [--shear-strain G] [--stop-ratio R]
@@ -30,6 +30,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 import crack_planes  # noqa: E402  (scripts/crack_planes.py)
+import plot_crack  # noqa: E402  (scripts/plot_crack.py)
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
@@ -136,23 +137,11 @@ def main():
         plt.close(fig)
         for ang in (a.angles[0], a.angles[-1]):
             d = os.path.join(a.out, f"{mode}_{ang:g}")
-            try:
-                a0, b0, om = crack_planes.read_links_h5(crack_planes.run_results(d))[:3]
+            try:  # the broken facets folded into the cell, coloured by opening (scripts/plot_crack.py)
+                plot_crack.plot(crack_planes.run_results(d),
+                                out=os.path.join(a.figures, f"rotation_damage_{mode}_{ang:g}{a.suffix}.png"))
             except (OSError, KeyError):
                 continue
-            pts = np.stack([a0, a0 + b0], axis=1)
-            fig = plt.figure(figsize=(5.5, 5))
-            ax3 = fig.add_subplot(projection="3d")
-            for p, w in zip(pts, om):
-                if w > 0.9:
-                    ax3.plot(p[:, 0], p[:, 1], p[:, 2], color=plt.cm.inferno_r(min(1.0, (w - 0.9) / 0.1)), lw=1.5)
-            n_planes = summary.get(f"{mode}_{ang:g}", {}).get("crack_planes")
-            ax3.set_title(f"{mode} {ang:g}°: links with ω > 0.9 at the end" +
-                          ("" if n_planes is None else f"\n{n_planes} crack plane(s) counted"))
-            ax3.set_xlabel("x"); ax3.set_ylabel("y"); ax3.set_zlabel("z")
-            fig.tight_layout()
-            fig.savefig(os.path.join(a.figures, f"rotation_damage_{mode}_{ang:g}{a.suffix}.png"), dpi=110)
-            plt.close(fig)
     with open(os.path.join(a.out, "summary.json"), "w") as f:
         json.dump(summary, f, indent=1)
     print(json.dumps(summary, indent=1))

@@ -90,6 +90,12 @@ ParamSpec params() {
   s.word("vtk_format", {"zlib", "raw", "ascii"},
          "encoding of the VTK files: appended binary, zlib-compressed (zlib) or not (raw), or ascii (slow, large)")
       .text("zlib");
+  s.integer("crack_picture",
+            "1: at the end of a run with broken links, OUTDIR/crack.png of the broken facets (scripts/plot_crack.py, "
+            "python3-matplotlib); 0: none")
+      .min(0)
+      .max(1)
+      .value(1);
   s.integer("checkpoint_every", "OUTDIR/checkpoint.h5 every this many steps and at the end (0: none)")
       .min(0)
       .value(1);
@@ -144,11 +150,12 @@ class SignalGuard {
 class QuasiStaticRunner : public AnalysisRunner {
  public:
   QuasiStaticRunner(QuasiStaticSettings s, std::vector<LoadSegment> segs, long vtk_every, VtkEncoding vtk_format,
-                    long checkpoint_every)
+                    bool crack_picture, long checkpoint_every)
       : settings_(s),
         segments_(std::move(segs)),
         vtk_every_(vtk_every),
         vtk_format_(vtk_format),
+        crack_picture_(crack_picture),
         checkpoint_every_(checkpoint_every) {}
 
   int run(RunContext& ctx) override {
@@ -244,7 +251,8 @@ class QuasiStaticRunner : public AnalysisRunner {
     report.finish();
     h5.close();  // the crack picture reads it
     const std::string crack = (out / "crack.png").string();
-    const bool picture = ctx.root && last.n_broken > 0 && !signal_ && draw_crack_picture(h5.path(), crack);
+    const bool picture =
+        crack_picture_ && ctx.root && last.n_broken > 0 && !signal_ && draw_crack_picture(h5.path(), crack);
     if (ctx.root) {
       std::printf("peak: S_load = %.6e at E_load = %.6e (step %ld); end: w_ext = %.6e, dissipated = %.6e\n",
                   peak.S_load, peak.E_load, peak.step, last.w_ext, last.dissipated);
@@ -276,6 +284,7 @@ class QuasiStaticRunner : public AnalysisRunner {
   std::vector<LoadSegment> segments_;
   long vtk_every_;
   VtkEncoding vtk_format_;
+  bool crack_picture_;
   long checkpoint_every_;
   int signal_ = 0;
 };
@@ -308,7 +317,7 @@ std::unique_ptr<AnalysisRunner> prepare(const ModelInput& in) {
   const std::string& vf = p.string("vtk_format");
   const VtkEncoding vtk_format = vf == "ascii" ? VtkEncoding::Ascii : vf == "raw" ? VtkEncoding::Raw : VtkEncoding::Zlib;
   return std::make_unique<QuasiStaticRunner>(s, std::move(segs), p.integer("vtk_every"), vtk_format,
-                                             p.integer("checkpoint_every"));
+                                             p.integer("crack_picture") == 1, p.integer("checkpoint_every"));
 }
 
 }  // namespace

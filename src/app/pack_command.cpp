@@ -14,6 +14,7 @@
 #include "packing/generator.hpp"
 #include "packing/packing_io.hpp"
 #include "util/error.hpp"
+#include "util/progress_line.hpp"
 
 namespace linkfem {
 namespace {
@@ -115,9 +116,12 @@ int pack_command(int argc, char** argv) {
     if (!have_n) throw InputError("pack: --n N is required");
     if (!have_seed) throw InputError("pack: --seed S is required");
     if (out.empty()) throw InputError("pack: --out FILE is required");
-    if (!quiet) opt.progress = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
+    // One live line on a terminal; every line the generator spaces out otherwise.
+    ProgressLine progress(stderr, 0.0);
+    if (!quiet) opt.progress = [&](const std::string& line) { progress.update(line); };
     GeneratorReport rep;
     const Packing p = generate_packing(opt, &rep);
+    progress.finish();
     write_packing(out, p);
     if (json)
       std::fputs(report_to_json(rep).c_str(), stdout);

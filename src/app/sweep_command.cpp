@@ -12,6 +12,7 @@
 #include "app/commands.hpp"
 #include "app/petsc_main.hpp"
 #include "util/error.hpp"
+#include "util/progress_line.hpp"
 
 namespace linkfem {
 
@@ -117,8 +118,10 @@ int sweep_command(int argc, char** argv) {
   return run_under_petsc(argc, argv, help, [&](int rank) {
     SweepCommandLine cl = parse(argc, argv);
     apply_sweep_petsc_options(cl.opt);
-    if (!cl.quiet) cl.opt.progress = [](const std::string& s) { std::fprintf(stderr, "%s\n", s.c_str()); };
+    ProgressLine progress(stderr, 0.0);  // live on a terminal, every line otherwise
+    if (!cl.quiet) cl.opt.progress = [&](const std::string& s) { progress.update(s); };
     const SweepSummary s = run_sweep(cl.opt, PETSC_COMM_WORLD);
+    progress.finish();
     if (rank == 0) std::printf("%s\n", sweep_summary_line(s, cl.opt.csv).c_str());
     return 0;
   });

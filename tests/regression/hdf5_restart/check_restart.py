@@ -35,7 +35,7 @@ from qs_tools import check, run, write_deck  # noqa: E402
 exe, data, out = sys.argv[1:4]
 packing = os.path.join(data, "yade_N100_s1.txt")
 deck = os.path.join(out, "tension.in")
-write_deck(deck, f"""Analysis quasistatic stop_ratio 0.5
+write_deck(deck, f"""Analysis quasistatic stop_ratio 0.5 crack_picture 0
 Packing file "{packing}"
 Links ratio 1.05 material 1
 Material 1 LinkDamagePlastic kn 1.0 ks 0.25 eps0 1e-4 epsf 5e-4 c0 1e-2
