@@ -131,7 +131,8 @@ def plot(path, step=None, out=None, omega=None):
     cax = fig.add_axes([0.89, 0.15, 0.025, 0.65])
     fig.colorbar(sm, cax=cax, label="opening L·ε_N of the broken facets")
     ratio = info["S_load"] / info["peak"] if info["peak"] else 0.0
-    fig.suptitle(f"{os.path.abspath(path)}\nstep {step}: E_load = {info['E_load']:.4g}, S_load = {ratio:.3f} × peak; "
+    where = os.path.join(os.path.basename(os.path.dirname(os.path.abspath(path))), os.path.basename(path))
+    fig.suptitle(f"{where}\nstep {step}: E_load = {info['E_load']:.4g}, S_load = {ratio:.3f} × peak; "
                  f"{len(poly)} broken facets (folded into the cell)", fontsize=11)
     if out is None:
         base = os.path.dirname(os.path.abspath(path))
