@@ -80,22 +80,25 @@ void check_carries_load(const Mat6& D, const Mat6& D_affine) {
                    number(kSingularDe) + " of the affine bound)" + why);
 }
 
-void check_result(const HomogenizationResult& r, MPI_Comm comm) {
-  const auto& c = r.constants;
-  auto finite = [](const std::string& what, const auto& values) {
+void check_finite(const std::string& analysis, const std::string& name, const Mat6& D, const ElasticConstants& c) {
+  auto finite = [&](const std::string& what, const auto& values) {
     for (Eigen::Index i = 0; i < values.size(); ++i)
       if (const double v = values.data()[i]; !std::isfinite(v))
-        throw std::runtime_error("homogenization: " + what + " holds " + value_word(v) + ": no result is written");
+        throw std::runtime_error(analysis + ": " + what + " holds " + value_word(v) + ": no result is written");
   };
-  finite("D_e (from the reactions)", r.D);
-  finite("D_e (Love–Weber average)", r.D_love_weber);
-  finite("the compliance C_e", c.C);
-  finite("E", c.E);
-  finite("ν", c.nu);
-  finite("G", c.G);
-  finite("the average E, ν, G", Eigen::Vector3d(c.E_avg, c.nu_avg, c.G_t));
-  finite("an anisotropy measure", Eigen::Vector4d(c.anisotropy.dE, c.anisotropy.dnu, c.anisotropy.dG,
-                                                  c.anisotropy.delta));
+  finite(name, D);
+  finite("the compliance C_e of " + name, c.C);
+  finite("E of " + name, c.E);
+  finite("ν of " + name, c.nu);
+  finite("G of " + name, c.G);
+  finite("the average E, ν, G of " + name, Eigen::Vector3d(c.E_avg, c.nu_avg, c.G_t));
+  finite("an anisotropy measure of " + name,
+         Eigen::Vector4d(c.anisotropy.dE, c.anisotropy.dnu, c.anisotropy.dG, c.anisotropy.delta));
+}
+
+void check_result(const HomogenizationResult& r, MPI_Comm comm) {
+  check_finite("homogenization", "D_e (from the reactions)", r.D, r.constants);
+  check_finite("homogenization", "D_e (Love–Weber average)", r.D_love_weber, r.constants);  // (constants checked above)
   const double lw = r.love_weber_disagreement;
   if (!std::isfinite(lw))
     throw std::runtime_error("homogenization: the Love–Weber check is " + value_word(lw) + ": no result is written");

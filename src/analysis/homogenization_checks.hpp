@@ -4,6 +4,8 @@
 /// strain), any reported number that is not finite, and a Love–Weber average
 /// (MODEL.md §3) that disagrees with the reactions. Each throws: a wrong or
 /// meaningless number never leaves with exit status 0.
+#include <string>
+
 #include "analysis/homogenization.hpp"
 
 namespace linkfem {
@@ -28,6 +30,10 @@ double love_weber_disagreement(const Mat6& D, const Mat6& D_love_weber);
 /// no load (the unit strains with D_kk ≈ 0, else the eigenvector), when its
 /// smallest eigenvalue is ≤ kSingularDe of the affine bound's largest.
 void check_carries_load(const Mat6& D, const Mat6& D_affine);
+
+/// Throws std::runtime_error naming `analysis` and `name` when D or its elastic
+/// constants hold NaN or ±inf.
+void check_finite(const std::string& analysis, const std::string& name, const Mat6& D, const ElasticConstants& c);
 
 /// Throws std::runtime_error when D, the Love–Weber D, the elastic constants
 /// or the Love–Weber disagreement hold NaN or ±inf, or the disagreement is

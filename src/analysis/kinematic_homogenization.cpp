@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "analysis/homogenization_checks.hpp"
 #include "elements/particle_link.hpp"
 #include "fem/assembler.hpp"
 #include "fem/linear_solver.hpp"
@@ -90,6 +91,9 @@ KinematicHomogenizationResult homogenize_kinematic(const Model& model, double la
     throw std::runtime_error("kinematic homogenization: the stiffness matrix holds " + value_word(bad.value) +
                              " in the row of " + dof_description(model, bad.row, DofMeaning::Force) +
                              " (a link material returned a non-finite tangent)");
+  // In the stiffness unit (exact, a power of two): k_N = 1e-300 is solved like
+  // k_N = 1. D comes from the link stresses, which do not see the unit.
+  LF_PETSC(MatScale(K, 1.0 / stiffness_unit(model, K)));
 
   // Prescribed: all 6 DOFs of the boundary particles and the 6 macro strains
   // (which only move the images of boundary particles). No pinned particle:
@@ -160,6 +164,8 @@ KinematicHomogenizationResult homogenize_kinematic(const Model& model, double la
   }
   res.constants = elastic_constants(0.5 * (res.D + res.D.transpose()));
   res.constants_open = elastic_constants(0.5 * (res.D_open + res.D_open.transpose()));
+  check_finite("kinematic homogenization", "D_e (kinematic)", res.D, res.constants);
+  check_finite("kinematic homogenization", "D_e (kinematic, cut)", res.D_open, res.constants_open);
   return res;
 }
 

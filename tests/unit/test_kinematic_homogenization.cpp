@@ -57,6 +57,17 @@ TEST_P(KinematicSimpleCubic, BoundaryConditionsDoNotChangeTheClosedForm) {
 // n = 5: a 3×3×3 interior.
 INSTANTIATE_TEST_SUITE_P(Cells, KinematicSimpleCubic, ::testing::Values(4, 5));
 
+// D is linear in the stiffness: k_N, k_S scaled by 1e-300 scale D and D_open by
+// the same factor (an unscaled solve gave NaN there).
+TEST(KinematicSimpleCubic, TinyStiffnessScalesD) {
+  const double s = 1e-300;
+  const Model m = build_model(make_input(simple_cubic(4, 1.0), 1.001, s * kN, s * kS), PETSC_COMM_WORLD);
+  const KinematicHomogenizationResult r = homogenize_kinematic(m, 2.0);
+  const Mat6 D0 = simple_cubic_closed_form(kN, kS);
+  EXPECT_LT(rel(Mat6(r.D / s), D0), 1e-8) << "D / 1e-300 =\n" << r.D / s;
+  EXPECT_LT(rel(Mat6(r.D_open / s), D0 * 3.0 / 4.0), 1e-8);
+}
+
 TEST(KinematicSimpleCubic, ThinLayerIsRefused) {
   const Model m = build_model(make_input(simple_cubic(4, 1.0), 1.001, kN, kS), PETSC_COMM_WORLD);
   // Centres 1 from the faces, links of length 2 through them: a layer of 0.5
