@@ -19,7 +19,7 @@ build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
 
 demo: build
-	./$(BUILD)/linkfem inputs/rve_elastic.in -o out/demo
+	./$(BUILD)/linkfem inputs/rve_elastic.in -o out/demo --overwrite
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) -LE bench

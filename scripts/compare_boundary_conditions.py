@@ -45,7 +45,7 @@ def run_case(exe, n, seed, ratio, kn, ks, layer, work):
                 f"Links ratio {ratio} material 1\n"
                 f"Material 1 LinkElastic kn {kn} ks {ks}\n"
                 f"Output dir \"{out}\"\n")
-    subprocess.run([exe, deck], check=True, stdout=subprocess.DEVNULL)
+    subprocess.run([exe, deck, "--overwrite"], check=True, stdout=subprocess.DEVNULL)  # a rerun recomputes
     with open(os.path.join(out, "homogenization_kinematic.json")) as f:
         return json.load(f)
 

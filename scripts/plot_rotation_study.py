@@ -54,7 +54,7 @@ def run_case(exe, mode, angle, out, packing, steps, strain, stop_ratio):
     deck = os.path.join(d, "case.in")
     with open(deck, "w") as f:
         f.write(deck_text(mode, angle, d, packing, steps, strain, stop_ratio))
-    p = subprocess.run([exe, deck], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    p = subprocess.run([exe, deck, "--overwrite"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     with open(os.path.join(d, "log.txt"), "w") as f:
         f.write(p.stdout)
     with open(os.path.join(d, "rc.txt"), "w") as f:

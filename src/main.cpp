@@ -9,8 +9,12 @@ static void usage() {
   std::printf(
       "LinkFEM %s: particle models of solids on PETSc\n\n"
       "usage:\n"
-      "  linkfem DECK [-o OUTDIR] [--plugin LIB]... [PETSc options]\n"
+      "  linkfem DECK [-o OUTDIR] [--plugin LIB]... [--restart CKPT] [--overwrite] [PETSc options]\n"
       "                                              run the analysis described by a deck;\n"
+      "                                              an output folder holding an earlier run is\n"
+      "                                              refused unless --overwrite (which removes\n"
+      "                                              that run's files); --restart continues a\n"
+      "                                              quasistatic run in its checkpoint's folder;\n"
       "                                              --plugin loads a material plug-in\n"
       "                                              (also: the deck's Plugin records; search\n"
       "                                              path: LINKFEM_PLUGIN_PATH, ':'-separated)\n"

@@ -24,6 +24,7 @@
 #include "output/vtk_writer.hpp"
 #include "registry/analysis_registry.hpp"
 #include "util/collective_error.hpp"
+#include "util/shell_quote.hpp"
 #include "util/warnings.hpp"
 
 namespace linkfem {
@@ -106,20 +107,17 @@ ParamSpec params() {
   return s;
 }
 
-/// A PETSc option's text value ("" when not given).
-std::string string_option(const char* name) {
-  char value[4096] = "";
-  PetscBool set = PETSC_FALSE;
-  PetscOptionsGetString(nullptr, nullptr, name, value, sizeof value, &set);
-  return set ? value : "";
+std::string signal_name(int sig) {
+  return sig == SIGINT ? "SIGINT" : sig == SIGHUP ? "SIGHUP" : "SIGTERM";
 }
 
 /// Thrown from on_step to end the run after the step that -linkfem_stop_after_step names.
 struct StopRequested {};
 
-/// SIGINT/SIGTERM (Ctrl-C, a batch system's time limit): remembered here and
-/// acted on after the current step is committed, so the run ends with a
-/// checkpoint of that step and a message instead of losing it.
+/// SIGINT/SIGTERM/SIGHUP (Ctrl-C, a batch system's time limit, a closed
+/// terminal): remembered here and acted on after the current step is
+/// committed, so the run ends with a checkpoint of that step and a message
+/// instead of losing it.
 volatile std::sig_atomic_t g_signal = 0;
 extern "C" void remember_signal(int sig) { g_signal = sig; }
 
@@ -131,10 +129,12 @@ class SignalGuard {
     sigemptyset(&sa.sa_mask);
     sigaction(SIGINT, &sa, &old_int_);
     sigaction(SIGTERM, &sa, &old_term_);
+    sigaction(SIGHUP, &sa, &old_hup_);
   }
   ~SignalGuard() {
     sigaction(SIGINT, &old_int_, nullptr);
     sigaction(SIGTERM, &old_term_, nullptr);
+    sigaction(SIGHUP, &old_hup_, nullptr);
   }
   /// The signal any rank received (collective), 0 if none.
   static int received(MPI_Comm comm) {
@@ -144,7 +144,7 @@ class SignalGuard {
   }
 
  private:
-  struct sigaction old_int_ {}, old_term_ {};
+  struct sigaction old_int_ {}, old_term_ {}, old_hup_ {};
 };
 
 class QuasiStaticRunner : public AnalysisRunner {
@@ -165,7 +165,7 @@ class QuasiStaticRunner : public AnalysisRunner {
     const std::filesystem::path out(ctx.output_dir);
     // Restart (linkfem DECK --restart FILE.h5): the state of the checkpointed
     // step, read before this run writes its own checkpoint.
-    const std::string restart = string_option("-linkfem_restart");
+    const std::string& restart = ctx.options.restart;
     long resume_step = 0;
     std::string restart_rows;
     if (!restart.empty()) {
@@ -237,10 +237,15 @@ class QuasiStaticRunner : public AnalysisRunner {
       outcome = solver.run(segments_, on_step, &message);
     } catch (const StopRequested&) {
       outcome = QuasiStaticOutcome::Stopped;
-      message = signal_ ? "interrupted by " + std::string(signal_ == SIGINT ? "SIGINT" : "SIGTERM") + " after step " +
-                              std::to_string(last.step) + "; checkpoint " + checkpoint +
-                              " (continue with --restart " + checkpoint + ")"
-                        : "after step " + std::to_string(stop_after) + " as asked (-linkfem_stop_after_step)";
+      // With a checkpoint: the command that continues the run in this folder, safe to paste.
+      const std::string where =
+          checkpoint_every_ > 0 ? "checkpoint " + checkpoint + " (continue with: " + ctx.options.resume_command +
+                                      " --restart " + shell_quoted(checkpoint) + ")"
+                                : "no checkpoint (checkpoint_every 0): the " + std::to_string(last.step) +
+                                      " steps done are in " + (out / "steps.csv").string();
+      message = (signal_ ? "interrupted by " + signal_name(signal_) + " after step " + std::to_string(last.step)
+                         : "after step " + std::to_string(stop_after) + " as asked (-linkfem_stop_after_step)") +
+                "; " + where;
     }
     if (checkpoint_every_ > 0 && last.step > last_checkpoint) write_checkpoint(checkpoint, solver, ctx.input.deck_text);
     if (vtk && last.step > 0 && last_vtk != last.step) {

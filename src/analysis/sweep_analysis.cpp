@@ -57,6 +57,7 @@ LINKFEM_REGISTER_ANALYSIS(sweep,
                            "micro-macro sweep (as linkfem sweep): records 'Sweep n|seeds|packings|ratio|ksr "
                            "VALUES...' -> one CSV row per run",
                            "built-in",
-                           false});
+                           false,
+                           true});
 
 }  // namespace linkfem

@@ -1,10 +1,8 @@
 #include "app/collective_io.hpp"
 
-#include <cerrno>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <algorithm>
+
+#include "util/bounded_read.hpp"
 
 namespace linkfem {
 
@@ -14,25 +12,10 @@ std::string read_file_collective(const std::string& path, const SourceLoc& where
   MPI_Comm_rank(comm, &rank);
   std::string text, error;
   if (rank == 0) {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) {
-      error = "'" + path + "' is a folder, expected a file";
-    } else {
-      std::ifstream f(path, std::ios::binary);
-      if (!f) {
-        error = "cannot open '" + path + "': " + std::strerror(errno);
-      } else {
-        const auto size = std::filesystem::file_size(path, ec);
-        if (!ec && size > max_bytes) {
-          // In bytes: MiB rounded down read "0 MiB, over the limit of 0 MiB" for small limits.
-          error = "'" + path + "' is " + std::to_string(size) + " bytes, over the input limit of " +
-                  std::to_string(max_bytes) + " bytes (raise it with --max-input-mb N)";
-        } else {
-          std::ostringstream ss;
-          ss << f.rdbuf();
-          text = ss.str();
-        }
-      }
+    try {
+      text = read_bounded(path, max_bytes, SourceLoc{});
+    } catch (const InputError& e) {
+      error = e.message();
     }
   }
   for (std::string* s : {&error, &text}) {

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@
 #include "packing/generator.hpp"
 #include "packing/packing_io.hpp"
 #include "util/error.hpp"
+#include "util/memory_usage.hpp"
 #include "util/progress_line.hpp"
 
 namespace linkfem {
@@ -51,6 +53,38 @@ long long to_integer(const std::string& opt, const char* s) {
   if (end == s || *end != '\0' || errno == ERANGE)
     throw InputError("pack: " + opt + " expects an integer, found '" + s + "'");
   return v;
+}
+
+/// The packing's file can be written: checked before the packing is made
+/// (minutes at large N), by creating the temporary file write_packing uses.
+void check_output_file(const std::string& out) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(out, ec))
+    throw InputError("pack: --out '" + out + "' is a folder, expected the name of the packing file to write");
+  const std::string tmp = out + ".tmp";
+  std::FILE* f = std::fopen(tmp.c_str(), "w");
+  if (!f) throw InputError("pack: cannot write --out '" + out + "': " + std::strerror(errno));
+  std::fclose(f);
+  std::remove(tmp.c_str());
+}
+
+/// Bytes per particle at the generator's peak, measured (peak RSS of `linkfem
+/// pack` at N = 2·10⁴ and 2·10⁵, less the program's own ~30 MB, rounded up):
+/// positions, radii, FIRE's velocities and forces, the cell and neighbour lists.
+constexpr double kPackBytesPerParticle = 1000;
+
+/// Refuse a packing that cannot fit in memory before allocating it (a
+/// std::bad_alloc deep in the generator says neither why nor how much).
+void check_memory(std::int64_t n) {
+  const double need = kPackBytesPerParticle * double(n), have = available_memory_bytes();
+  if (need > have) {
+    char b[256];
+    std::snprintf(b, sizeof b,
+                  "pack: --n %lld needs about %.3g GB of memory (%.0f bytes per particle), more than the %.3g GB "
+                  "available on this machine",
+                  static_cast<long long>(n), need / 1e9, kPackBytesPerParticle, have / 1e9);
+    throw InputError(b);
+  }
 }
 
 }  // namespace
@@ -116,6 +150,8 @@ int pack_command(int argc, char** argv) {
     if (!have_n) throw InputError("pack: --n N is required");
     if (!have_seed) throw InputError("pack: --seed S is required");
     if (out.empty()) throw InputError("pack: --out FILE is required");
+    check_output_file(out);
+    check_memory(opt.n);
     // One live line on a terminal; every line the generator spaces out otherwise.
     ProgressLine progress(stderr, 0.0);
     if (!quiet) opt.progress = [&](const std::string& line) { progress.update(line); };
@@ -129,7 +165,7 @@ int pack_command(int argc, char** argv) {
       std::printf("%s  written to %s\n", report_summary(rep).c_str(), out.c_str());
     return 0;
   } catch (const InputError& e) {
-    std::fprintf(stderr, "error: %s\n%s", e.what(), kPackUsage);
+    std::fprintf(stderr, "linkfem: error: %s\n(linkfem pack --help lists the options)\n", e.what());
     return 1;
   }
 }

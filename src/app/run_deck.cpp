@@ -1,6 +1,8 @@
-// `linkfem DECK [-o OUTDIR] [--plugin LIB]... [--max-input-mb N] [--restart FILE.h5] [PETSc options]`
+// `linkfem DECK [-o OUTDIR] [--plugin LIB]... [--max-input-mb N] [--restart FILE.h5] [--overwrite] [PETSc options]`
 #include <petscsys.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -9,6 +11,7 @@
 
 #include "app/collective_io.hpp"
 #include "app/commands.hpp"
+#include "app/output_folder.hpp"
 #include "app/petsc_main.hpp"
 #include "deck/record.hpp"
 #include "model/build_model.hpp"
@@ -17,6 +20,7 @@
 #include "registry/plugin_loader.hpp"
 #include "util/collective_error.hpp"
 #include "util/memory_usage.hpp"
+#include "util/shell_quote.hpp"
 
 namespace linkfem {
 
@@ -28,34 +32,87 @@ struct CommandLine {
   size_t max_input_bytes = size_t(256) << 20;
   std::vector<std::string> plugins;  // --plugin, loaded before the deck's own Plugin records
   std::string restart;               // --restart: a quasistatic checkpoint to continue from
+  bool overwrite = false;            // --overwrite: replace an earlier run's files in the output folder
+  std::vector<std::string> petsc;    // the options (and their values) left to PETSc
+  std::string resume_command;        // this command without -o, --restart, --overwrite (shell-quoted)
 };
 
-/// Our own options; everything else is left to PETSc's options database.
+/// LinkFEM's own options: those with a value, then those without.
+const std::vector<std::string> kValued = {"-o", "--output", "--plugin", "--restart", "--max-input-mb"};
+const std::vector<std::string> kFlags = {"--overwrite"};
+
+/// A word that names an option (a negative number is a value, as PETSc reads it).
+bool is_option(const char* w) {
+  return w[0] == '-' && w[1] != '\0' && !std::isdigit(static_cast<unsigned char>(w[1])) && w[1] != '.';
+}
+
+bool one_of(const std::string& s, const std::vector<std::string>& v) {
+  return std::find(v.begin(), v.end(), s) != v.end();
+}
+
+/// The words PETSc gets: argv[0] and every option that is not LinkFEM's own
+/// (with its value), so that PETSc neither reads -o nor reports it unused.
+std::vector<char*> petsc_argv(int argc, char** argv) {
+  std::vector<char*> out{argv[0]};
+  for (int a = 1; a < argc; ++a) {
+    const std::string s = argv[a];
+    if (one_of(s, kValued)) {
+      ++a;
+    } else if (is_option(argv[a]) && s.rfind("--", 0) != 0) {
+      out.push_back(argv[a]);
+      if (a + 1 < argc && !is_option(argv[a + 1])) out.push_back(argv[++a]);
+    }
+  }
+  out.push_back(nullptr);
+  return out;
+}
+
 CommandLine parse_command_line(int argc, char** argv) {
   CommandLine cl;
+  cl.resume_command = shell_quoted(argv[0]);
   for (int a = 1; a < argc; ++a) {
     const std::string s = argv[a];
     auto next = [&]() -> std::string {
       if (a + 1 >= argc) throw InputError("option " + s + " needs a value");
       return argv[++a];
     };
+    auto resume = [&](const std::string& w) { cl.resume_command += " " + shell_quoted(w); };
     if (s == "-o" || s == "--output") {
       cl.output_dir = next();
     } else if (s == "--plugin") {
       cl.plugins.push_back(next());
+      resume(s), resume(cl.plugins.back());
     } else if (s == "--restart") {
       cl.restart = next();
+    } else if (s == "--overwrite") {
+      cl.overwrite = true;
     } else if (s == "--max-input-mb") {
       const std::string v = next();
       char* end = nullptr;
       const double mb = std::strtod(v.c_str(), &end);
-      if (*end || !(mb > 0)) throw InputError("--max-input-mb expects a positive number, got '" + v + "'");
+      if (*end || !(mb > 0) || !(mb < 1e12))
+        throw InputError("--max-input-mb expects a positive number, got '" + v + "'");
       cl.max_input_bytes = size_t(mb * 1024 * 1024);
-    } else if (s.size() > 1 && s[0] == '-') {
-      // a PETSc option: skip its value if it has one (a following non-option word)
-      if (a + 1 < argc && argv[a + 1][0] != '-') ++a;
+      resume(s), resume(v);
+    } else if (s.rfind("--", 0) == 0) {
+      std::vector<std::string> known = kValued;
+      known.insert(known.end(), kFlags.begin(), kFlags.end());
+      throw InputError("unknown option '" + s + "'" + did_you_mean(s, known) +
+                       " (usage: linkfem DECK [-o OUTDIR] [--plugin LIB]... [--max-input-mb N] [--restart FILE.h5] "
+                       "[--overwrite] [PETSc options])");
+    } else if (is_option(argv[a])) {
+      // a PETSc option (or -linkfem_*, checked in check_linkfem_options), with its value if it has one
+      // (a restart goes past the step a test stopped at, so that option is not repeated)
+      const bool repeat = s != "-linkfem_stop_after_step";
+      cl.petsc.push_back(s);
+      if (repeat) resume(s);
+      if (a + 1 < argc && !is_option(argv[a + 1])) {
+        cl.petsc.push_back(argv[++a]);
+        if (repeat) resume(cl.petsc.back());
+      }
     } else if (cl.deck.empty()) {
       cl.deck = s;
+      resume(s);
     } else {
       throw InputError("unexpected argument '" + s + "' (the deck is '" + cl.deck + "')");
     }
@@ -63,6 +120,57 @@ CommandLine parse_command_line(int argc, char** argv) {
   if (cl.deck.empty())
     throw InputError("no deck given (usage: linkfem DECK [-o OUTDIR] [--plugin LIB]... [PETSc options])");
   return cl;
+}
+
+/// The options the user gave that nothing read, reported as PETSc's
+/// -options_left does (a misspelt -ksp_typ is otherwise ignored silently).
+void report_unused_options(const CommandLine& cl) {
+  PetscBool own = PETSC_FALSE;
+  PetscOptionsHasName(nullptr, nullptr, "-options_left", &own);
+  if (own) return;  // PETSc reports them itself
+  std::vector<std::string> left;
+  for (size_t a = 0; a < cl.petsc.size(); ++a) {
+    if (!is_option(cl.petsc[a].c_str())) continue;
+    PetscBool used = PETSC_TRUE;
+    PetscOptionsUsed(nullptr, cl.petsc[a].c_str() + 1, &used);
+    if (!used) {
+      const bool valued = a + 1 < cl.petsc.size() && !is_option(cl.petsc[a + 1].c_str());
+      left.push_back("Option left: name:" + cl.petsc[a] + (valued ? " value: " + cl.petsc[a + 1] : " (no value)"));
+    }
+  }
+  if (left.empty()) return;
+  std::fprintf(stderr, "linkfem: warning: %zu option%s given but not used (misspelt, or not read by this run):\n",
+               left.size(), left.size() == 1 ? " was" : "s were");
+  for (const auto& l : left) std::fprintf(stderr, "  %s\n", l.c_str());
+}
+
+/// Where the run writes, and what it may do with what is there already.
+struct OutputChoice {
+  std::string dir;
+  OutputFolder::Previous previous;
+};
+
+OutputChoice choose_output(const CommandLine& cl, const ModelInput& input, const AnalysisFactory& analysis,
+                           bool root) {
+  namespace fs = std::filesystem;
+  const auto previous = cl.overwrite ? OutputFolder::Previous::Overwrite : OutputFolder::Previous::Refuse;
+  if (cl.restart.empty()) {
+    const std::string dir = cl.output_dir.empty() ? input.output_dir : cl.output_dir;
+    return {dir, analysis.resumes_in_folder ? OutputFolder::Previous::Continue : previous};
+  }
+  // A restart goes on in its checkpoint's folder, whatever the deck's Output
+  // dir says; into another folder only as a new run (refused where another run is).
+  std::string home = fs::path(cl.restart).parent_path().string();
+  if (home.empty()) home = ".";
+  if (cl.output_dir.empty()) {
+    if (root && fs::path(input.output_dir).lexically_normal() != fs::path(home).lexically_normal())
+      std::printf("restart: writing into '%s', the folder of the checkpoint (the deck's Output dir is '%s')\n",
+                  home.c_str(), input.output_dir.c_str());
+    return {home, OutputFolder::Previous::Continue};
+  }
+  std::error_code ec;
+  const bool same = fs::equivalent(cl.output_dir, home, ec) && !ec;
+  return {cl.output_dir, same ? OutputFolder::Previous::Continue : previous};
 }
 
 /// -linkfem_partition metis|ptscotch|contiguous (default metis).
@@ -96,10 +204,17 @@ int run(int argc, char** argv, bool root) {
   if (!cl.restart.empty()) {
     if (input.analysis != "quasistatic")
       throw InputError("--restart continues a quasistatic analysis; this deck runs '" + input.analysis + "'");
-    // The analysis reads it from the options database (like every -linkfem_ option).
-    PetscOptionsSetValue(nullptr, "-linkfem_restart", cl.restart.c_str());
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(cl.restart, ec))
+      throw InputError("--restart: cannot open '" + cl.restart + "': " +
+                       (std::filesystem::exists(cl.restart, ec) ? "not a file" : "No such file or directory"));
   }
   auto runner = analysis->prepare(input);  // validates the analysis' own records
+  // The output folder is claimed (created, locked, found free of another
+  // run) before the model is built: a folder that cannot be used stops the
+  // run in a second, not after the work.
+  const OutputChoice where = choose_output(cl, input, *analysis, root);
+  const OutputFolder folder(where.dir, where.previous, PETSC_COMM_WORLD);
   const double t_read = MPI_Wtime();
 
   Model model;  // an analysis that makes its own models gets an empty one
@@ -109,27 +224,27 @@ int run(int argc, char** argv, bool root) {
   input.packing.r = {};
   const double t_model = MPI_Wtime();
 
-  RunContext ctx{model, input, cl.output_dir.empty() ? input.output_dir : cl.output_dir, root, {}, {}};
+  RunContext ctx{model, input, folder.dir(), root, {}, {}, {cl.restart, cl.resume_command}};
   ctx.timings["read_input"] = t_read - t_start;
   ctx.timings["model_setup"] = t_model - t_read;
   const PeakMemory setup_memory = peak_memory(PETSC_COMM_WORLD);
   ctx.memory["setup_peak_rss_max_rank"] = setup_memory.max_rank_mb;
   ctx.memory["setup_peak_rss_sum"] = setup_memory.sum_mb;
-  if (root) {
-    std::error_code ec;
-    std::filesystem::create_directories(ctx.output_dir, ec);
-    if (ec) throw InputError("cannot create output folder '" + ctx.output_dir + "': " + ec.message());
-  }
   MPI_Barrier(PETSC_COMM_WORLD);
-  return runner->run(ctx);
+  const int code = runner->run(ctx);
+  if (root) report_unused_options(cl);
+  return code;
 }
 
 }  // namespace
 
 int run_deck_command(int argc, char** argv) {
   static const char help[] =
-      "linkfem DECK [-o OUTDIR] [--plugin LIB] [--max-input-mb N] [--restart FILE.h5] [PETSc options]\n";
-  return run_under_petsc(argc, argv, help, [&](int rank) { return run(argc, argv, rank == 0); });
+      "linkfem DECK [-o OUTDIR] [--plugin LIB] [--max-input-mb N] [--restart FILE.h5] [--overwrite] [PETSc options]\n";
+  // PETSc sees only the options that are not LinkFEM's own.
+  std::vector<char*> petsc = petsc_argv(argc, argv);
+  return run_under_petsc(int(petsc.size()) - 1, petsc.data(), help,
+                         [&](int rank) { return run(argc, argv, rank == 0); });
 }
 
 }  // namespace linkfem

@@ -203,7 +203,7 @@ ModelInput read_model_input(const Deck& deck, const TextFileReader& read_file, b
       if (in.materials.count(id))
         throw InputError(r.loc(), "duplicate Material id " + std::to_string(id) + " (first defined at " +
                                       in.materials[id].loc.str() + ")");
-      in.materials[id] = {id, factory->name, factory->make(v), r.loc()};
+      in.materials[id] = {id, factory->name, factory->create(v, id, r.loc()), r.loc()};
     } else if (kw == "Particle") {
       ParamValues v = parse_record(r, {true, false, 0, 0}, particle_spec());
       const long id = *v.id();

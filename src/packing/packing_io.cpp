@@ -12,6 +12,8 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "util/bounded_read.hpp"
+
 namespace linkfem {
 namespace {
 
@@ -205,11 +207,8 @@ Packing parse_packing(const std::string& text, const std::string& name,
 }
 
 Packing read_packing(const std::string& path, const std::optional<Eigen::Vector3d>& cell) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw InputError(SourceLoc{path, 0, 0}, "cannot open the packing file");
-  std::ostringstream s;
-  s << f.rdbuf();
-  return parse_packing(s.str(), path, cell);
+  // The command line's default input limit (a sweep's packings have no --max-input-mb).
+  return parse_packing(read_bounded(path, size_t(256) << 20, SourceLoc{path, 0, 0}), path, cell);
 }
 
 void write_packing(const std::string& path, const Packing& p) {

@@ -18,6 +18,13 @@ namespace linkfem {
 struct ModelInput;
 struct Model;
 
+/// What the command line asks of an analysis beyond its deck, passed in code
+/// (PETSc's options database stays the user's).
+struct RunOptions {
+  std::string restart;         ///< --restart: the checkpoint to continue from ("" for none)
+  std::string resume_command;  ///< this run's command, shell-quoted, to which "--restart CKPT" continues it
+};
+
 /// What a running analysis gets from the front end.
 struct RunContext {
   Model& model;
@@ -26,6 +33,7 @@ struct RunContext {
   bool root = true;         ///< this rank prints and writes shared files
   std::map<std::string, double> timings;  ///< set-up phases already measured (seconds)
   std::map<std::string, double> memory;   ///< peak memory at the end of the set-up (MiB)
+  RunOptions options = {};
 };
 
 class AnalysisRunner {
@@ -46,6 +54,10 @@ struct AnalysisFactory {
   /// has no model records (Packing, Cell, Particle, Links, Link, Material) and
   /// the front end builds no Model (RunContext::model is an empty one).
   bool builds_model = true;
+  /// true: a second run into the same output folder goes on with the first
+  /// one's results (a sweep adds the rows its table lacks) instead of being
+  /// refused as a folder holding another run (app/output_folder.hpp).
+  bool resumes_in_folder = false;
 };
 
 class AnalysisRegistry : public Registry<AnalysisFactory> {

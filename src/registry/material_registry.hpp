@@ -22,6 +22,11 @@ struct MaterialFactory {
   std::function<ParamSpec()> params;
   std::function<std::unique_ptr<LinkMaterial>(const ParamValues&)> make;
 
+  /// make(v) for the deck's Material `id` at `where`: a constructor that
+  /// throws something other than an InputError (a plug-in's std::runtime_error)
+  /// becomes an InputError naming the record, the material and its plug-in.
+  std::unique_ptr<LinkMaterial> create(const ParamValues& v, int id, const SourceLoc& where) const;
+
   template <class M>
   static MaterialFactory of(const std::string& name) {
     return {name, "built-in", [] { return M::params(); },

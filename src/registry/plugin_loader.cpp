@@ -67,6 +67,13 @@ std::string find_plugin(const std::string& name, const std::string& base_dir,
   std::vector<std::string> tried;
   auto try_path = [&](const fs::path& p) {
     tried.push_back(p.lexically_normal().string());
+    std::error_code ec;
+    const fs::file_status st = fs::status(p, ec);
+    // Something of that name that is no library is named as what it is, not "not found".
+    if (fs::exists(st) && !fs::is_regular_file(st))
+      throw InputError(where, "plug-in '" + name + "': '" + p.lexically_normal().string() + "' is " +
+                                  (fs::is_directory(st) ? "a folder" : "not a regular file (a device, pipe or socket)") +
+                                  ", expected a shared library (.so)");
     return is_file(p);
   };
   const fs::path n(name);

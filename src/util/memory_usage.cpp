@@ -1,6 +1,10 @@
 #include "util/memory_usage.hpp"
 
 #include <sys/resource.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <string>
 
 namespace linkfem {
 
@@ -13,6 +17,17 @@ PeakMemory peak_memory(MPI_Comm comm) {
   MPI_Allreduce(&mine, &p.sum_mb, 1, MPI_DOUBLE, MPI_SUM, comm);
   MPI_Comm_size(comm, &p.ranks);
   return p;
+}
+
+double available_memory_bytes() {
+  std::ifstream f("/proc/meminfo");
+  std::string key;
+  double kb = 0;
+  while (f >> key >> kb) {
+    if (key == "MemAvailable:") return kb * 1024.0;
+    f.ignore(256, '\n');
+  }
+  return double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGESIZE));
 }
 
 }  // namespace linkfem

@@ -16,4 +16,8 @@ struct PeakMemory {
 /// Collective.
 PeakMemory peak_memory(MPI_Comm comm);
 
+/// Memory this machine can give a new allocation now, in bytes: MemAvailable
+/// of /proc/meminfo, or the physical memory where that is not readable.
+double available_memory_bytes();
+
 }  // namespace linkfem

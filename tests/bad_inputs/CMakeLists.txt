@@ -242,3 +242,37 @@ linkfem_bad_input_mpi(pk_nan 2 "packings/nan.txt:3:1: x is not finite ('nan')")
 linkfem_bad_input_mpi(cell_too_small 3
   "decks/cell_too_small.in:6:1: interaction range 2*I_R*R = 2.1 (I_R 1.05, largest R 1) is not smaller than the smallest cell side 2")
 linkfem_bad_input_mpi(coincident_particles 2 "decks/coincident_particles.in:6:1: particle coincides with the particle on line 5")
+
+# ---- inputs that are not regular files: every read stops at --max-input-mb
+linkfem_bad_input(packing_dev_zero
+  "decks/packing_dev_zero.in:4:9: '/dev/zero' is not a regular file and gave more than the input limit of 1048576 bytes (raise it with --max-input-mb N)"
+  --max-input-mb 1)
+linkfem_bad_command(deck_dev_zero
+  "'/dev/zero' is not a regular file and gave more than the input limit of 1048576 bytes" /dev/zero --max-input-mb 1)
+linkfem_bad_command(deck_dev_urandom
+  "'/dev/urandom' is not a regular file and gave more than the input limit of 1048576 bytes" /dev/urandom --max-input-mb 1)
+linkfem_bad_input(plugin_dev_null
+  "decks/plugin_dev_null.in:2:8: plug-in '/dev/null': '/dev/null' is not a regular file (a device, pipe or socket), expected a shared library (.so)")
+linkfem_bad_input(plugin_folder "decks/plugin_folder.in:2:8: plug-in '.': 'decks/' is a folder, expected a shared library (.so)")
+
+# ---- the command line: unknown LinkFEM options, -linkfem_* values out of range
+linkfem_bad_command(unknown_long_option
+  "unknown option '--frobnicate' (usage: linkfem DECK" decks/size_limit.in --frobnicate)
+linkfem_bad_command(misspelt_long_option
+  "unknown option '--overwite' (did you mean '--overwrite'?)" decks/size_limit.in --overwite)
+linkfem_bad_command(unknown_linkfem_option
+  "unknown option '-linkfem_stabilisation' (did you mean '-linkfem_stabilization'?)"
+  decks/size_limit.in -linkfem_stabilisation 1e-8)
+foreach(v -1 nan 1e300 0)
+  linkfem_bad_command(stabilization_${v}
+    "-linkfem_stabilization expects a number in (0, 0.1], got '${v}'" decks/size_limit.in -linkfem_stabilization ${v})
+endforeach()
+linkfem_bad_command(stabilization_no_value
+  "-linkfem_stabilization expects a number in (0, 0.1], got no value" decks/size_limit.in -linkfem_stabilization)
+linkfem_bad_command(partition_unknown
+  "-linkfem_partition expects one of 'metis', 'ptscotch', 'contiguous', got 'metiss' (did you mean 'metis'?)"
+  decks/size_limit.in -linkfem_partition metiss)
+linkfem_bad_command(stop_after_fraction
+  "-linkfem_stop_after_step expects an integer in [1, 2147483647], got '2.5'" decks/size_limit.in -linkfem_stop_after_step 2.5)
+linkfem_bad_command(count_modes_word
+  "-linkfem_count_modes expects true or false, got 'maybe'" decks/size_limit.in -linkfem_count_modes maybe)

@@ -8,6 +8,7 @@
 
 #include "deck/params.hpp"
 #include "deck/record.hpp"
+#include "temp_paths.hpp"
 
 using namespace linkfem;
 
@@ -418,7 +419,7 @@ TEST(DeckParams, DescribeListsEveryParameter) {
 
 namespace {
 std::string temp_path(const std::string& name) {
-  return testing::TempDir() + "linkfem_test_deck_" + name;
+  return linkfem::test::temp_path("linkfem_test_deck_" + name).string();
 }
 void write_file(const std::string& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;

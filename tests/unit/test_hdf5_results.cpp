@@ -16,6 +16,7 @@
 #include "model/build_model.hpp"
 #include "output/hdf5_results.hpp"
 #include "petsc_test_main.hpp"
+#include "temp_paths.hpp"
 
 namespace linkfem {
 namespace {
@@ -43,7 +44,7 @@ std::vector<LoadSegment> segments() {
 }
 
 fs::path temp_dir(const char* name) {
-  const fs::path d = fs::temp_directory_path() / (std::string("linkfem_test_hdf5_") + name);
+  const fs::path d = linkfem::test::temp_path(std::string("linkfem_test_hdf5_") + name);
   int rank = 0;
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
   if (rank == 0) {

@@ -21,6 +21,7 @@
 #include "petsc_test_main.hpp"
 #include "registry/analysis_registry.hpp"
 #include "registry/material_registry.hpp"
+#include "temp_paths.hpp"
 
 namespace linkfem {
 
@@ -205,7 +206,7 @@ std::vector<std::vector<double>> csv_rows(const fs::path& p) {
 // minimum step f = 1/16 the run gives up with t − 3Δ/16 < E_last < t.
 TEST(NonFinite, QuasistaticCutsThenStopsNamingStepAndLink) {
   const double limit = 3.3e-4, delta = 1e-4, fmin = 1.0 / 16;
-  const fs::path dir = fs::temp_directory_path() / "linkfem_test_nonfinite_qs";
+  const fs::path dir = linkfem::test::temp_path("linkfem_test_nonfinite_qs");
   const RunOutput r = run_deck_text(
       "Analysis quasistatic min_step 0.0625 vtk_every -1 checkpoint_every 1\n"
       "Packing file \"p.txt\"\n"

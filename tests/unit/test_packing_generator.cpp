@@ -7,6 +7,7 @@
 
 #include "packing/generator.hpp"
 #include "packing/packing_io.hpp"
+#include "temp_paths.hpp"
 
 using namespace linkfem;
 
@@ -103,7 +104,7 @@ TEST(PackingGenerator, SameSeedSameBitsOtherSeedOtherPacking) {
 
 TEST(PackingGenerator, FileRoundTripKeepsTheLinks) {
   const Packing p = generate_packing(small(2));
-  const std::string path = testing::TempDir() + "/generated_n200.txt";
+  const std::string path = linkfem::test::temp_path("generated_n200.txt").string();
   write_packing(path, p);
   const Packing q = read_packing(path);
   // Links of the model at I_R = 1.05: L <= 2·1.05·R over periodic images.

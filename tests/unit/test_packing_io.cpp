@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "packing/packing_io.hpp"
+#include "temp_paths.hpp"
 
 using namespace linkfem;
 
@@ -68,7 +69,7 @@ TEST(PackingIo, WriteThenReadIsExact) {
   p.cell = Eigen::Vector3d(10.0 / 3.0, M_PI, std::sqrt(11.0));
   p.x = {{0.1, 1.0 / 7.0, 2.0 / 3.0}, {3.0, 3.1, 3.3}, {1e-17, 0.0, 2.9999999999999996}};
   p.r = {1.0 / 3.0, 0.2, std::sqrt(0.02)};
-  const std::string path = testing::TempDir() + "/packing_roundtrip.txt";
+  const std::string path = linkfem::test::temp_path("packing_roundtrip.txt").string();
   write_packing(path, p);
   const Packing q = read_packing(path);
   EXPECT_EQ(q.cell, p.cell);

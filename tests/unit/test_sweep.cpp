@@ -17,6 +17,7 @@
 #include "model/build_model.hpp"
 #include "packing/packing_io.hpp"
 #include "petsc_test_main.hpp"
+#include "temp_paths.hpp"
 
 // The sweeps and calibrations here need no zero-energy-mode count (a MUMPS
 // factorisation per packing): off for every test of this file.
@@ -30,7 +31,7 @@ namespace {
 const std::string kPacking = std::string(LINKFEM_TEST_DATA) + "/yade_N100_s1.txt";
 
 std::filesystem::path scratch(const std::string& name) {
-  auto d = std::filesystem::temp_directory_path() / ("linkfem_test_sweep_" + name);
+  auto d = linkfem::test::temp_path("linkfem_test_sweep_" + name);
   std::filesystem::remove_all(d);
   std::filesystem::create_directories(d);
   return d;

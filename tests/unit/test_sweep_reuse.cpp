@@ -23,6 +23,7 @@
 #include "model/build_model.hpp"
 #include "packing/packing_io.hpp"
 #include "petsc_test_main.hpp"
+#include "temp_paths.hpp"
 
 // No zero-energy-mode count (a MUMPS factorisation per packing), and PETSc's
 // event log on: the tests count symbolic factorisations from it.
@@ -139,7 +140,7 @@ TEST(SweepReuse, TheSymbolicFactorisationIsDoneOncePerModel) {
 }
 
 TEST(SweepReuse, ASweepWithReuseWritesTheRowsOfASweepWithout) {
-  const auto dir = std::filesystem::temp_directory_path() / "linkfem_test_sweep_reuse";
+  const auto dir = linkfem::test::temp_path("linkfem_test_sweep_reuse");
   std::filesystem::remove_all(dir);
   SweepOptions o;
   o.packing_files = {kPacking};
@@ -185,7 +186,7 @@ TEST(SweepReuse, ASweepWithReuseWritesTheRowsOfASweepWithout) {
 }
 
 TEST(SweepReuse, ARunWhoseSolveFailsCostsItsRowNotTheSweep) {
-  const auto dir = std::filesystem::temp_directory_path() / "linkfem_test_sweep_fail";
+  const auto dir = linkfem::test::temp_path("linkfem_test_sweep_fail");
   std::filesystem::remove_all(dir);
   SweepOptions o;
   o.packing_files = {kPacking};

@@ -6,6 +6,6 @@ target_include_directories(test_distributed_setup PRIVATE ${PROJECT_SOURCE_DIR}/
 target_compile_definitions(test_distributed_setup PRIVATE LINKFEM_TEST_DATA="${LINKFEM_TEST_DATA}")
 foreach(np 1 2 3 4)
   add_test(NAME distributed_setup_np${np}
-           COMMAND ${LINKFEM_MPIEXEC} -n ${np} $<TARGET_FILE:test_distributed_setup>)
+           COMMAND ${LINKFEM_ISOLATE} ${LINKFEM_MPIEXEC} -n ${np} $<TARGET_FILE:test_distributed_setup>)
   set_tests_properties(distributed_setup_np${np} PROPERTIES LABELS "mpi" PROCESSORS ${np} TIMEOUT 120)
 endforeach()

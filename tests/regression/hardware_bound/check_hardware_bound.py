@@ -16,10 +16,12 @@ The YADE N = 400 cell with CG + GAMG (so that there are iterations to count):
 import json
 import math
 import os
+import shutil
 import subprocess
 import sys
 
 exe, packing, out = sys.argv[1:4]
+shutil.rmtree(out, ignore_errors=True)  # a fresh folder: linkfem refuses one holding a run
 ok = True
 
 

@@ -7,6 +7,7 @@ from D_e (E_i = 1/C_ii); the counts are consistent.
 """
 import json
 import os
+import shutil
 import subprocess
 import sys
 
@@ -19,6 +20,7 @@ KEYS = ["D", "C", "E", "nu", "G", "E_avg", "nu_avg", "anisotropy", "analytic", "
 
 def main():
     exe, deck, outdir = sys.argv[1:4]
+    shutil.rmtree(outdir, ignore_errors=True)  # a fresh folder: linkfem refuses one holding a run
     p = subprocess.run([exe, deck, "-o", outdir], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     print(p.stdout)
     if p.returncode != 0:

@@ -9,6 +9,7 @@ same direct factorisation, only distributed, so only rounding may differ.
 """
 import json
 import os
+import shutil
 import subprocess
 import sys
 
@@ -32,6 +33,7 @@ def load(outdir):
 
 def main():
     exe, deck, outdir, nps = sys.argv[1:5]
+    shutil.rmtree(outdir, ignore_errors=True)  # a fresh folder: linkfem refuses one holding a run
     mpiexec = sys.argv[5:]
     serial_dir = os.path.join(outdir, "np1")
     run([exe, deck, "-o", serial_dir])

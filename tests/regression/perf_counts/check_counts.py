@@ -21,12 +21,14 @@ import csv
 import itertools
 import json
 import os
+import shutil
 import subprocess
 import sys
 
 import numpy as np
 
 exe, packing, out = sys.argv[1:4]
+shutil.rmtree(out, ignore_errors=True)  # a fresh folder: linkfem refuses one holding a run
 packing = os.path.abspath(packing)
 RATIO = 1.05
 # Iterations per load case, measured: GAMG took 25 with PETSc's default graph

@@ -9,6 +9,7 @@ path dependence of the damage law under non-monotonic link strains, about
 1e-5 of the peak here at first: that is discretisation, not the cut.)
 usage: check_cut.py LINKFEM DATA_DIR OUT_DIR"""
 import os
+import shutil
 import sys
 
 import numpy as np
@@ -17,6 +18,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "qs_common"))
 from qs_tools import check, read_steps, run, write_deck  # noqa: E402
 
 exe, data, out = sys.argv[1:4]
+shutil.rmtree(out, ignore_errors=True)  # a fresh folder: linkfem refuses one holding a run
 
 
 def case(name, extra, loads):

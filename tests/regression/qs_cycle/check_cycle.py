@@ -8,6 +8,7 @@ and unloads along its secant to the origin. Checks:
   beyond it, damage grows again.
 usage: check_cycle.py LINKFEM DATA_DIR OUT_DIR"""
 import os
+import shutil
 import sys
 
 import numpy as np
@@ -16,6 +17,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "qs_common"))
 from qs_tools import check, read_steps, run, write_deck  # noqa: E402
 
 exe, data, out = sys.argv[1:4]
+shutil.rmtree(out, ignore_errors=True)  # a fresh folder: linkfem refuses one holding a run
 deck = os.path.join(out, "cycle.in")
 write_deck(deck, f"""Analysis quasistatic control strain vtk_every -1
 Packing file "{os.path.join(data, 'yade_N100_s1.txt')}"

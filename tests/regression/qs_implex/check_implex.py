@@ -11,6 +11,7 @@ tension of the YADE N = 100 cell through the peak to separation:
   - on 2 ranks the IMPL-EX curve (200 steps) is the serial one (same steps, 1e-8 of the peak).
 usage: check_implex.py LINKFEM DATA_DIR OUT_DIR MPIEXEC..."""
 import os
+import shutil
 import sys
 
 import numpy as np
@@ -19,6 +20,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "qs_common"))
 from qs_tools import check, read_steps, run, write_deck  # noqa: E402
 
 exe, data, out = sys.argv[1:4]
+shutil.rmtree(out, ignore_errors=True)  # a fresh folder: linkfem refuses one holding a run
 mpiexec = sys.argv[4:]
 
 

@@ -10,6 +10,7 @@ written here (independent of the code's Voigt rotation):
 usage: check_mixed.py LINKFEM DATA_DIR OUT_DIR"""
 import math
 import os
+import shutil
 import sys
 
 import numpy as np
@@ -18,6 +19,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "qs_common"))
 from qs_tools import check, homogenized_D, read_steps, run, write_deck  # noqa: E402
 
 exe, data, out = sys.argv[1:4]
+shutil.rmtree(out, ignore_errors=True)  # a fresh folder: linkfem refuses one holding a run
 packing = os.path.join(data, "yade_N100_s1.txt")
 MAT = "Material 1 LinkDamagePlastic kn 1 ks 0.25 eps0 1e-4 epsf 5e-4 c0 2e-4"
 

@@ -7,6 +7,7 @@ rows, split across the ranks): the first 11 steps (elastic, damage from
 step 5, the peak at step 11) equal to 1e-8 of the peak, with the same damage.
 usage: check_mpi.py LINKFEM DATA_DIR OUT_DIR MPIEXEC..."""
 import os
+import shutil
 import sys
 
 import numpy as np
@@ -15,6 +16,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "qs_common"))
 from qs_tools import check, read_steps, run, write_deck  # noqa: E402
 
 exe, data, out = sys.argv[1:4]
+shutil.rmtree(out, ignore_errors=True)  # a fresh folder: linkfem refuses one holding a run
 mpiexec = sys.argv[4:]
 deck = os.path.join(out, "mpi.in")
 write_deck(deck, f"""Analysis quasistatic stop_ratio 0.7 vtk_every -1

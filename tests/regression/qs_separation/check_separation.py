@@ -17,6 +17,7 @@ parameters of qs_tension (c0 = 1e-2). Checks:
      of the nearly broken links, whose cap c0 (1 - omega) is small).
 usage: check_separation.py LINKFEM DATA_DIR OUT_DIR"""
 import os
+import shutil
 import sys
 
 import numpy as np
@@ -26,6 +27,7 @@ from qs_tools import (area_under_curve, check, check_energy_balance, check_free_
                       links_damage_dissipation, read_steps, run, write_deck)
 
 exe, data, out = sys.argv[1:4]
+shutil.rmtree(out, ignore_errors=True)  # a fresh folder: linkfem refuses one holding a run
 packing = os.path.join(data, "yade_N100_s1.txt")
 KN, KS, EPS0, EPSF, C0 = 1.0, 0.25, 1e-4, 5e-4, 1e-2
 deck = os.path.join(out, "separation.in")

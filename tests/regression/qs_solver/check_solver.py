@@ -13,6 +13,7 @@ Jacobian is factorised directly):
     (exit 4), with no retry named.
 usage: check_solver.py LINKFEM DATA_DIR OUT_DIR"""
 import os
+import shutil
 import sys
 
 import numpy as np
@@ -21,6 +22,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "qs_common"))
 from qs_tools import check, read_steps, run, write_deck  # noqa: E402
 
 exe, data, out = sys.argv[1:4]
+shutil.rmtree(out, ignore_errors=True)  # a fresh folder: linkfem refuses one holding a run
 
 
 def case(name, extra_deck, options, steps, expect_rc=0):

@@ -12,6 +12,7 @@ no link yields in shear). Checks:
      recorded value; the stress after the peak is followed to 30% of the peak.
 usage: check_tension.py LINKFEM DATA_DIR OUT_DIR"""
 import os
+import shutil
 import sys
 
 import numpy as np
@@ -20,6 +21,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "qs_common"))
 from qs_tools import check, homogenized_D, links_damage_dissipation, read_steps, run, write_deck  # noqa: E402
 
 exe, data, out = sys.argv[1:4]
+shutil.rmtree(out, ignore_errors=True)  # a fresh folder: linkfem refuses one holding a run
 packing = os.path.join(data, "yade_N100_s1.txt")
 KN, KS, EPS0, EPSF, C0 = 1.0, 0.25, 1e-4, 5e-4, 1e-2
 deck = os.path.join(out, "tension.in")

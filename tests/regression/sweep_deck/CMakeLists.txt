@@ -4,9 +4,9 @@
 set(dir ${CMAKE_CURRENT_SOURCE_DIR})
 set(out ${CMAKE_CURRENT_BINARY_DIR})
 add_test(NAME sweep_deck.clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${out}/deck ${out}/cli)
-add_test(NAME sweep_deck.deck COMMAND ${LINKFEM_EXE} ${dir}/deck.in -o ${out}/deck -linkfem_count_modes false)
+add_test(NAME sweep_deck.deck COMMAND ${LINKFEM_ISOLATE} ${LINKFEM_EXE} ${dir}/deck.in -o ${out}/deck -linkfem_count_modes false)
 add_test(NAME sweep_deck.cli
-         COMMAND ${LINKFEM_EXE} sweep --n 120 --seeds 1,2 --ratio 1.05,1.3 --ksr 0.25,4 --kn 2
+         COMMAND ${LINKFEM_ISOLATE} ${LINKFEM_EXE} sweep --n 120 --seeds 1,2 --ratio 1.05,1.3 --ksr 0.25,4 --kn 2
                  --out ${out}/cli/sweep.csv --quiet -linkfem_count_modes false)
 add_test(NAME sweep_deck.check
          COMMAND ${LINKFEM_PYTHON} ${dir}/check.py ${LINKFEM_EXE} ${dir}/deck.in ${out}/deck ${out}/cli/sweep.csv)

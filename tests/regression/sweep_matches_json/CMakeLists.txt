@@ -2,9 +2,9 @@
 set(dir ${CMAKE_CURRENT_SOURCE_DIR})
 set(out ${CMAKE_CURRENT_BINARY_DIR})
 add_test(NAME sweep_matches_json.deck
-         COMMAND ${LINKFEM_EXE} ${dir}/deck.in -o ${out}/deck -linkfem_count_modes false)
+         COMMAND ${LINKFEM_ISOLATE} ${LINKFEM_EXE} ${dir}/deck.in -o ${out}/deck --overwrite -linkfem_count_modes false)
 add_test(NAME sweep_matches_json.sweep
-         COMMAND ${LINKFEM_EXE} sweep --packings ${LINKFEM_TEST_DATA}/yade_N100_s1.txt
+         COMMAND ${LINKFEM_ISOLATE} ${LINKFEM_EXE} sweep --packings ${LINKFEM_TEST_DATA}/yade_N100_s1.txt
                  --ratio 1.05,1.3 --ksr 0.25,1 --kn 2 --out ${out}/sweep/sweep.csv --quiet)
 add_test(NAME sweep_matches_json.clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${out}/sweep)
 add_test(NAME sweep_matches_json.check
