@@ -6,7 +6,7 @@
 
 namespace linkfem {
 
-/// A unit vector normal to n. Any choice is valid (isotropic shear, MODEL.md §1);
+/// A unit vector normal to n. Any choice is valid (isotropic shear, docs/model.md §1);
 /// this one is a smooth function of n away from the pole, deterministic.
 static Vec3 normal_to(const Vec3& n) {
   const Vec3 a = std::abs(n.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
@@ -30,7 +30,7 @@ Vec3 ParticleLink::jump(const Vec12& d) const {
 }
 
 Mat3x12 ParticleLink::B() const {
-  // B_l of MODEL.md §1 (the consistent form): [[u]] = B_l d.
+  // B_l of docs/model.md §1 (the consistent form): [[u]] = B_l d.
   // (φ × Δ) = −[Δ]× φ, so −(φ × Δ) = [Δ]× φ with [Δ]× the cross-product matrix.
   Mat3 dx;
   dx << 0, -half_.z(), half_.y(), half_.z(), 0, -half_.x(), -half_.y(), half_.x(), 0;

@@ -1,5 +1,5 @@
 #pragma once
-/// The pseudo-truss between two rigid particles (MODEL.md §1): contact facet at
+/// The pseudo-truss between two rigid particles (docs/model.md §1): contact facet at
 /// the midpoint, area A, local frame {e_N, e_S1, e_S2}, B from (5)–(6) in the
 /// rigid-motion-consistent form, K = (A/L) Bᵀ D B (14).
 #include <Eigen/Core>
@@ -27,7 +27,7 @@ class ParticleLink : public LinkElement {
   const Mat3& frame() const { return frame_; }
   double length() const { return length_; }
   double area() const { return area_; }
-  /// Δ = half the branch vector (the lever arm of both particles, MODEL.md §1).
+  /// Δ = half the branch vector (the lever arm of both particles, docs/model.md §1).
   const Vec3& half_branch() const { return half_; }
   LinkInfo info() const { return {length_, area_}; }
 

@@ -1,5 +1,5 @@
 #pragma once
-/// A link that crosses the periodic boundary (MODEL.md §2): it joins particle i
+/// A link that crosses the periodic boundary (docs/model.md §2): it joins particle i
 /// with the image j' = j + k∘C of particle j. It wraps a ParticleLink and adds only
 /// the transformation T = [I₁₂ | T_E] (9)–(10): K̂ = Tᵀ K T (11), f̂ = Tᵀ f.
 /// DOFs: 6 of i, 6 of j, 6 macroscopic strains {Ex, Ey, Ez, Eyz, Ezx, Exy}.

@@ -1,5 +1,5 @@
 #pragma once
-/// The study's inelastic link (MODEL.md §5): isotropic damage in the normal
+/// The study's inelastic link (docs/model.md §5): isotropic damage in the normal
 /// direction (33) with the continuous exponential softening law (corrected (34)),
 /// and perfectly plastic shear (35)–(37) with cohesion c₀(1 − ω), optionally with
 /// Mohr–Coulomb friction (c₀(1 − ω) − σ_N tan φ) and non-associated flow.

@@ -1,5 +1,5 @@
 #pragma once
-/// Linear elastic link: σ = D ε, D = diag(k_N, k_S, k_S) (MODEL.md (12)–(13)).
+/// Linear elastic link: σ = D ε, D = diag(k_N, k_S, k_S) (docs/model.md (12)–(13)).
 #include "deck/params.hpp"
 #include "materials/link_material.hpp"
 

@@ -1,8 +1,8 @@
 #pragma once
-/// The link material interface (MODEL.md §1, §5): link strain ε = u_c / L (4) in
+/// The link material interface (docs/model.md §1, §5): link strain ε = u_c / L (4) in
 /// the local frame {N, S1, S2} and the link's history in; stress σ and tangent out.
 /// A material never sees an element or a node. Materials are const: history
-/// lives in arrays owned by the framework (committed / trial, STYLE.md §5).
+/// lives in arrays owned by the framework (committed / trial, docs/architecture.md, "Seams").
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <string>

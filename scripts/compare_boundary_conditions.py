@@ -33,6 +33,7 @@ LABELS = {"periodic": "periodic", "kinematic": "kinematic (links through faces k
 
 
 def run_case(exe, n, seed, ratio, kn, ks, layer, work):
+    work = os.path.abspath(work)  # the deck's paths are relative to the deck
     pack = os.path.join(work, f"pack_N{n}_s{seed}.txt")
     if not os.path.exists(pack):
         subprocess.run([exe, "pack", "--n", str(n), "--seed", str(seed), "--out", pack], check=True,

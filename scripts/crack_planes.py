@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Count the crack planes of a periodic cell at the end of a quasi-static run
-(MODEL.md §6: a periodic cell can crack only along lattice planes, those
+(docs/model.md §6: a periodic cell can crack only along lattice planes, those
 parallel to its faces or a few diagonal ones; a crack at another angle has to
 continue through the periodic images).
 

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Figures of the micro-macro study (MODEL.md section 4) from `linkfem sweep` CSVs.
+"""Figures of the micro-macro study (docs/model.md section 4) from `linkfem sweep` CSVs.
 
   scripts/plot_micro_macro.py --vs-n vsN.csv --vs-ksr ksr.csv [more.csv ...] --out docs/figures
 

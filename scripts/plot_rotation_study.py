@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The rotation study (MODEL.md §6; the study's figs. 18-21): runs
+"""The rotation study (docs/model.md §6; the study's figs. 18-21): runs
 inputs/rotation_study.in for a set of load orientations (rotation about z of
 the load against the cell) in uniaxial tension and in pure shear, and writes
   OUT/<mode>_<angle>/steps.csv (one stress-strain curve per orientation),
@@ -36,7 +36,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 
 
-def deck_text(mode, angle, outdir, packing, steps, strain, stop_ratio):
+def deck_text(mode, angle, packing, steps, strain, stop_ratio):
     with open(os.path.join(ROOT, "inputs", "rotation_study.in")) as f:
         text = f.read()
     text = text.replace('"packings/yade_N400.txt"', f'"{os.path.abspath(packing)}"')
@@ -44,8 +44,7 @@ def deck_text(mode, angle, outdir, packing, steps, strain, stop_ratio):
         text = re.sub(r"stop_ratio \S+", f"stop_ratio {stop_ratio:g}", text)
     load = (f"Load uniaxial angles {angle} 0 strain {strain[mode]:g} steps {steps}" if mode == "tension"
             else f"Load shear angle {angle} strain {strain[mode]:g} steps {steps}")
-    text = re.sub(r"^Load .*$", load, text, flags=re.M)
-    return re.sub(r'^Output dir .*$', f'Output dir "{outdir}"', text, flags=re.M)
+    return re.sub(r"^Load .*$", load, text, flags=re.M)
 
 
 def run_case(exe, mode, angle, out, packing, steps, strain, stop_ratio):
@@ -53,8 +52,8 @@ def run_case(exe, mode, angle, out, packing, steps, strain, stop_ratio):
     os.makedirs(d, exist_ok=True)
     deck = os.path.join(d, "case.in")
     with open(deck, "w") as f:
-        f.write(deck_text(mode, angle, d, packing, steps, strain, stop_ratio))
-    p = subprocess.run([exe, deck, "--overwrite"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        f.write(deck_text(mode, angle, packing, steps, strain, stop_ratio))
+    p = subprocess.run([exe, deck, "-o", d, "--overwrite"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     with open(os.path.join(d, "log.txt"), "w") as f:
         f.write(p.stdout)
     with open(os.path.join(d, "rc.txt"), "w") as f:

@@ -124,7 +124,7 @@ CalibrationResult calibrate(const CalibrateOptions& o, MPI_Comm comm) {
                         o.ratio, sb.nu, o.ksr_min) +
                     std::string("the smallest searched). Smaller interaction ratios reach higher nu "
                                 "(about 0.34 at I_R = 1.05, 1/4 for large I_R by (26)):");
-      // Look for an I_R that reaches it: ν_max(I_R) grows as I_R falls (MODEL.md §4).
+      // Look for an I_R that reaches it: ν_max(I_R) grows as I_R falls (docs/model.md §4).
       for (double r : {2.0, 1.6, 1.4, 1.3, 1.2, 1.1, 1.05}) {
         if (r >= o.ratio) continue;
         Model m = model_for(o, 0, r, comm);

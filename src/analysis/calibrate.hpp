@@ -1,5 +1,5 @@
 #pragma once
-/// Calibration of the link stiffnesses (MODEL.md (17)–(20)): E/k_N and ν of the
+/// Calibration of the link stiffnesses (docs/model.md (17)–(20)): E/k_N and ν of the
 /// homogenized cell depend on k_S/k_N and I_R only, so a 1-D root find in
 /// k_S/k_N (ν decreases with it) gives the shear ratio, and k_N = E / (E/k_N).
 /// The numbers are averages over several packings (seeds); a final

@@ -1,5 +1,5 @@
 #pragma once
-/// Macroscopic elastic constants from D_e (MODEL.md §3): compliance, orthotropic
+/// Macroscopic elastic constants from D_e (docs/model.md §3): compliance, orthotropic
 /// reading (28), isotropy measures (29)–(32), the analytic estimate (26)–(27) and
 /// the affine (kinematic) bound (21). Voigt order {xx, yy, zz, yz, zx, xy},
 /// engineering shear strains.

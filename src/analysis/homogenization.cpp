@@ -142,7 +142,7 @@ HomogenizationResult homogenize(const Model& model, HomogenizationOperators& ops
     affine_guess(model, k, x);
     res.iterations[k] = solve_or_throw(model, ksp, b, x, "homogenization: the linear solve of " + load_case_name(k));
     lap("solve");
-    // Reactions on the E DOFs, the macroscopic stress × V (MODEL.md §2):
+    // Reactions on the E DOFs, the macroscopic stress × V (docs/model.md §2):
     // e_iᵀ K x = (K e_i)·x, K being symmetric.
     for (int i = 0; i < 6; ++i) {
       PetscScalar ri = 0;

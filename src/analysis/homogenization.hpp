@@ -1,5 +1,5 @@
 #pragma once
-/// Elastic homogenization (MODEL.md §3): six load cases, one unit component of E
+/// Elastic homogenization (docs/model.md §3): six load cases, one unit component of E
 /// each; reactions on the E DOFs / V = columns of D_e (in the energy form
 /// x_iᵀ K x_k / V, equal to the reactions at the exact solution and quadratic in
 /// the solver's error), checked against the Love–Weber average σ = (1/V) Σ f ⊗ l.

@@ -1,5 +1,5 @@
 #pragma once
-/// The operators of an elastic homogenization (MODEL.md §3), kept between runs
+/// The operators of an elastic homogenization (docs/model.md §3), kept between runs
 /// on one model. Memory is the limit of large cells, so one matrix of the
 /// particle block is stored: P, assembled without the control couplings, with
 /// the six strains and the pinned translations prescribed and the stabilising

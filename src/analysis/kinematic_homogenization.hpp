@@ -1,6 +1,6 @@
 #pragma once
 /// Elastic homogenization under kinematic (affine) boundary conditions, the
-/// upper-bound counterpart of the periodic one (MODEL.md §2–3; the study's
+/// upper-bound counterpart of the periodic one (docs/model.md §2–3; the study's
 /// section 3). The particles whose centres lie within `layer` of a cell face
 /// move with the macroscopic strain, u = H (x − x_c), φ = ω(H), H the
 /// displacement gradient of (7) and ω its skew part (a rigid rotation, which

@@ -1,5 +1,5 @@
 #pragma once
-/// Macroscopic load frames for mixed control (MODEL.md §6): a rotated frame
+/// Macroscopic load frames for mixed control (docs/model.md §6): a rotated frame
 /// Q (rows = the frame's unit axes e1', e2', e3', global components) and the
 /// Voigt strain map E = R ε' from frame strains to global strains. Voigt order
 /// {xx, yy, zz, yz, zx, xy}, engineering shear, in both frames. Since the work

@@ -58,7 +58,7 @@ QuasiStaticSolver::QuasiStaticSolver(const Model& model, QuasiStaticSettings set
   LF_PETSC(VecZeroEntries(u_));
   LF_PETSC(VecZeroEntries(xbar_));
 
-  // The elastic stiffness at u = 0 gives the stabilisation shift (MODEL.md §1:
+  // The elastic stiffness at u = 0 gives the stabilisation shift (docs/model.md §1:
   // zero-energy modes; it stays fixed, so the preconditioner is scale-consistent
   // through the whole softening) and the diagonal of the prescribed rows.
   assembler_->assemble(u_, nullptr, Kg_, TangentKind::Elastic);

@@ -1,5 +1,5 @@
 #pragma once
-/// Quasi-static incremental analysis (MODEL.md §5–6): load segments under
+/// Quasi-static incremental analysis (docs/model.md §5–6): load segments under
 /// mixed macroscopic control in a rotated frame, each step solved by PETSc SNES
 /// (Newton with line search by default; every -snes_/-ksp_/-pc_ option applies),
 /// with adaptive step cutting and growth. No inertia, no damping.

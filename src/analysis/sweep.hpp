@@ -1,5 +1,5 @@
 #pragma once
-/// Micro–macro parametric study (MODEL.md §3–4): over N, seeds, I_R and k_S/k_N,
+/// Micro–macro parametric study (docs/model.md §3–4): over N, seeds, I_R and k_S/k_N,
 /// obtain the packings, homogenize, append one CSV row per run. One Model per
 /// (packing, I_R) serves every k_S/k_N (only the link material is swapped).
 /// Resumable: rows already in the CSV (same key) are not recomputed. With reuse

@@ -1,6 +1,6 @@
 #pragma once
 /// Input files under MPI: rank 0 reads, everybody gets the same bytes (or the
-/// same error), so no rank ever needs its own copy of a deck (STYLE.md §4).
+/// same error), so no rank ever needs its own copy of a deck (docs/architecture.md, "Parallel layout").
 #include <mpi.h>
 
 #include <string>

@@ -28,7 +28,7 @@ namespace {
 
 struct CommandLine {
   std::string deck;
-  std::string output_dir;  // overrides the deck's Output dir
+  std::string output_dir;  // overrides the deck's Output dir; relative to the working directory
   size_t max_input_bytes = size_t(256) << 20;
   std::vector<std::string> plugins;  // --plugin, loaded before the deck's own Plugin records
   std::string restart;               // --restart: a quasistatic checkpoint to continue from
@@ -215,6 +215,10 @@ int run(int argc, char** argv, bool root) {
   // run in a second, not after the work.
   const OutputChoice where = choose_output(cl, input, *analysis, root);
   const OutputFolder folder(where.dir, where.previous, PETSC_COMM_WORLD);
+  if (root) {
+    std::printf("Output folder: %s\n", folder.dir().c_str());
+    std::fflush(stdout);
+  }
   const double t_read = MPI_Wtime();
 
   Model model;  // an analysis that makes its own models gets an empty one

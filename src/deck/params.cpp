@@ -1,5 +1,5 @@
 /// Declared parameters: the declaration builder, the validated values and the
-/// one validation pass over a record (STYLE.md §3).
+/// one validation pass over a record (docs/architecture.md, "Data flow").
 #include "deck/params.hpp"
 
 #include <algorithm>

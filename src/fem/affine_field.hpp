@@ -2,9 +2,9 @@
 /// The affine field of a macroscopic strain increment on the particle DOFs: the
 /// quasi-static predictor. A step that changes E only on the control node puts
 /// the whole increment into the links that cross the cell boundary (their image
-/// moves by T_E(k∘C) · ΔE, a cell length's worth), so at N = 10⁴ those links
-/// start Newton far past their elastic limit; the affine field spreads ΔE over
-/// every link instead (MODEL.md (7)).
+/// moves by T_E(k∘C) · ΔE, a cell length's worth), so in a large cell those
+/// links start Newton far past their elastic limit; the affine field spreads ΔE
+/// over every link instead (docs/model.md (7)).
 #include <petscvec.h>
 
 #include "elements/macro_strain.hpp"

@@ -2,7 +2,7 @@
 /// Material history of this rank's links: committed (after the last converged
 /// step) and trial (of the current iteration). Evaluations read committed and
 /// write trial; commit() runs only after a converged step, a step cut discards
-/// trial (STYLE.md §5). The history committed one step before that (previous)
+/// trial (docs/architecture.md, "Seams"). The history committed one step before that (previous)
 /// is kept as well, for IMPL-EX's extrapolation (LinkMaterial::evaluate_extrapolated).
 #include <vector>
 

@@ -277,29 +277,21 @@ void default_option(const std::string& prefix, const char* name, const char* val
   if (!set) LF_PETSC(PetscOptionsSetValue(nullptr, full.c_str(), value));
 }
 
-/// GAMG's coarsening, tuned on the packings of bench/RESULTS.md (CG iterations
-/// per load case and set-up work from -log_view, N = 10⁵, I_R = 1.05):
-/// - Graph threshold 0.01 (PETSc: 0, every entry an edge, however weak):
-///   aggregates then follow the stiff links; 33 → 14 iterations (13 instead of
-///   30 at N = 3.2·10⁴, I_R = 1.1), but smaller aggregates make the Galerkin
-///   products dearer (set-up 19 → 23 s).
-/// - Squared graph on the first two levels (PETSc: one): larger aggregates
-///   again; set-up 23 → 12 s for 15 iterations.
-/// Together: set-up + solves 59 → 28 s. Options the user gives win. Both are
+/// GAMG's coarsening for packings: graph threshold 0.01 (aggregates follow the
+/// stiff links: fewer CG iterations) and the graph squared on the first two
+/// levels (larger aggregates: cheaper Galerkin products); measured in
+/// bench/RESULTS.md, "GAMG coarsening". Options the user gives win. Both are
 /// read by KSPSetFromOptions, so they go into the options database before it.
 void default_gamg_coarsening(const std::string& prefix) {
   default_option(prefix, "pc_gamg_threshold", "0.01");
   default_option(prefix, "pc_gamg_square_graph", "2");
 }
 
-/// GAMG's Chebyshev smoothers take λ_max of D⁻¹P from the Krylov estimate made
-/// while smoothing the prolongators, 10 iterations by default. With soft shear
-/// (k_S/k_N = 10⁻³, I_R = 1.05, N ≥ 3200) ten iterations underestimate it by
-/// ~20 %, beyond Chebyshev's safety factor 1.1: the smoother then amplifies the
-/// top of the spectrum and CG stops with DIVERGED_INDEFINITE_PC. 50 iterations
-/// converge the estimate (cost: a few fine-level products in the set-up); more is
-/// not better: at 200 the estimating CG broke down (DIVERGED_PC_FAILED) on the
-/// same cell. A value the user gives (-pc_gamg_esteig_ksp_max_it) wins.
+/// GAMG's Chebyshev smoothers take λ_max of D⁻¹P from a Krylov estimate, 10
+/// iterations by default; with soft shear (k_S/k_N ~ 1e-3) that underestimates
+/// it beyond Chebyshev's safety factor and CG stops with DIVERGED_INDEFINITE_PC.
+/// 50 iterations converge the estimate (bench/RESULTS.md, "GAMG at soft shear").
+/// A value the user gives (-pc_gamg_esteig_ksp_max_it) wins.
 void default_gamg_eigen_estimate(const std::string& prefix) {
   default_option(prefix, "pc_gamg_esteig_ksp_max_it", "50");
 }
@@ -326,9 +318,9 @@ PetscKSP make_linear_solver(const Model& m, Mat A, Mat P, std::string* descripti
   PC pc;
   LF_PETSC(KSPGetPC(ksp, &pc));
   // A 3D periodic packing has separators of O(N^{2/3}) particles, so a sparse
-  // direct factorisation costs O(N²): measured, CG + GAMG is already faster at
-  // N ≈ 400 and ×5 faster at N ≈ 1500. The direct solver stays the default for
-  // the smallest cells, where it is the most robust.
+  // direct factorisation costs O(N²) and CG + GAMG wins from a few hundred
+  // particles on (bench/RESULTS.md, "Elastic homogenization"). The direct solver
+  // stays the default for the smallest cells, where it is the most robust.
   const bool direct = m.n_nodes() * kDofsPerNode <= 3000;
   if (direct) {
     LF_PETSC(PCSetType(pc, PCCHOLESKY));

@@ -1,6 +1,6 @@
 #pragma once
 /// The linear-algebra pieces shared by the analyses: prescribed DOFs, the
-/// stabilised preconditioning matrix that keeps zero-energy modes (MODEL.md §1)
+/// stabilised preconditioning matrix that keeps zero-energy modes (docs/model.md §1)
 /// away from the factorisation, and the KSP with size-dependent defaults.
 #include <string>
 #include <vector>
@@ -88,10 +88,8 @@ PetscNullSpace rigid_body_modes(const Model& m, Mat P);
 PetscKSP make_linear_solver(const Model& m, Mat A, Mat P, std::string* description, double rtol = 1e-12);
 
 /// The homogenization's residual tolerance. Its D_e comes from the energy form
-/// x_iᵀ K x_k, whose error is quadratic in the solver's: measured at N = 10⁴,
-/// D_e at 1e-10 is within 4e-13 of the converged one (11 CG iterations), where
-/// the reactions (K e_i)·x_k, linear in the error, were off by 1e-9 at 1e-12
-/// (16 iterations).
+/// x_iᵀ K x_k, whose error is quadratic in the solver's, so 1e-10 gives D_e to
+/// ~1e-12 (docs/architecture.md; bench/RESULTS.md, "energy form of D_e").
 constexpr double kHomogenizationRtol = 1e-10;
 
 /// Sets -<prefix><name> to value in the options database unless the user gave it.

@@ -1,5 +1,5 @@
 #pragma once
-/// Link generation (MODEL.md §1–2): every pair of particles, through every
+/// Link generation (docs/model.md §1–2): every pair of particles, through every
 /// periodic image, with centre distance L ≤ I_R (r_i + r_j) (= 2·I_R·R for equal
 /// radii), each link once. Cell list: O(N).
 #include <Eigen/Core>

@@ -71,7 +71,8 @@ ParamSpec link_spec() {
 
 ParamSpec output_spec() {
   ParamSpec s;
-  s.string("dir", "output folder (relative to the working directory)").text("out");
+  s.string("dir", "output folder, relative to the deck (without this record: out/DECKNAME beside the deck)")
+      .required();
   return s;
 }
 
@@ -111,6 +112,8 @@ ModelInput read_model_input(const Deck& deck, const TextFileReader& read_file, b
   in.deck_path = deck.path;
   in.deck_dir = std::filesystem::path(deck.path).parent_path().string();
   in.deck_text = deck.text;
+  // Paths in a deck are relative to the deck; each deck has its own default folder.
+  in.output_dir = resolve_path(in.deck_dir, "out/" + std::filesystem::path(deck.path).stem().string());
 
   // Plug-ins first, wherever their records are: they add material types.
   load_plugin_records(deck.records, in.deck_dir);
@@ -233,7 +236,7 @@ ModelInput read_model_input(const Deck& deck, const TextFileReader& read_file, b
     } else if (kw == "Output") {
       if (output_seen) throw InputError(r.loc(), "second Output record");
       output_seen = true;
-      in.output_dir = parse_record(r, {}, output_spec()).string("dir");
+      in.output_dir = resolve_path(in.deck_dir, parse_record(r, {}, output_spec()).string("dir"));
     } else {
       throw InputError(r.loc(), "unknown record '" + kw + "'" + did_you_mean(kw, known) +
                                     " (this analysis accepts records: " + [&] {

@@ -1,5 +1,5 @@
 #pragma once
-/// The deck's model records, read and validated once (STYLE.md §3) before any
+/// The deck's model records, read and validated once (docs/architecture.md, "Data flow") before any
 /// heavy work: cell, packing, link rule or explicit links, materials, output.
 /// Records that belong to the analysis (e.g. Load) are passed on unparsed.
 #include <functional>
@@ -55,7 +55,7 @@ struct ModelInput {
   std::optional<LinksRule> links_rule;
   std::vector<ExplicitLink> explicit_links;
   std::map<int, MaterialInput> materials;
-  std::string output_dir = "out";
+  std::string output_dir;  ///< the Output record's dir or out/DECKNAME, relative to the deck
   std::vector<Record> analysis_records;
 };
 

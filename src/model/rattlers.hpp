@@ -1,5 +1,5 @@
 #pragma once
-/// Rattlers (MODEL.md §1): a particle with 0 or 1 link carries no load and is a
+/// Rattlers (docs/model.md §1): a particle with 0 or 1 link carries no load and is a
 /// mechanism. They are removed with their links, repeatedly, since removing one
 /// can leave a neighbour with a single link.
 #include <utility>

@@ -1,5 +1,5 @@
 #pragma once
-/// The contact facets of the links as drawable polygons (MODEL.md §1): each
+/// The contact facets of the links as drawable polygons (docs/model.md §1): each
 /// link's facet is a regular polygon of area A centred at the link midpoint
 /// x_i + Δ, in the plane normal to e_N (spanned by e_S1, e_S2). The same
 /// polygons go to the VTK files and to results.h5 (read by the XDMF and by

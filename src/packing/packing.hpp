@@ -13,7 +13,7 @@ struct Packing {
 
   size_t size() const { return x.size(); }
   double volume() const { return cell.prod(); }
-  /// φ = Σ (4/3)π r³ / V (MODEL.md §3; for equal spheres 4πNR³/(3C³)).
+  /// φ = Σ (4/3)π r³ / V (docs/model.md §3; for equal spheres 4πNR³/(3C³)).
   double packing_fraction() const;
 };
 

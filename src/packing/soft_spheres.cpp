@@ -50,13 +50,10 @@ namespace {
 /// pairs (energy, virial, overlaps, contacts), which cost about a third of
 /// the loop and are only needed when FIRE tests for convergence.
 ///
-/// A plain loop over each particle's list, one entry at a time, is the
-/// fastest form measured here: the neighbours' positions are gathers, and
-/// chunked vector forms (entries copied to arrays, roots taken 8 at a time)
-/// or a half list with Newton's third law scattered to the neighbour were all
-/// slower per step (at N = 1e4, one core: 41 ns per particle for the forces
-/// alone, 58 with the pair sums, 65 for the former chunked loop, 83 for the
-/// half list).
+/// A plain loop over each particle's list, one entry at a time: the
+/// neighbours' positions are gathers either way, and chunked vector forms or a
+/// half list with Newton's third law measured slower (bench/RESULTS.md,
+/// "Packing generator").
 template <bool kPairSums>
 ForceSums block_forces(SoftSpheres& s, std::size_t lo, std::size_t hi) {
   double sx[27], sy[27], sz[27];

@@ -32,9 +32,8 @@ struct SoftSpheres {
   /// Wrap positions into [0, box) and rebuild the Verlet list. Every few
   /// builds the particles are first renumbered along a Morton curve: they
   /// drift during the quench, and neighbours far apart in memory make the
-  /// force loop wait on memory (it ran 1.8x slower per particle at N = 1e5
-  /// than at 1e4 without this). The order is a function of the positions
-  /// alone, so results stay reproducible.
+  /// force loop wait on memory (bench/RESULTS.md, "Packing generator"). The
+  /// order is a function of the positions alone, so results stay reproducible.
   void rebuild();
   /// Scale positions and box by s (affine compression s < 1, expansion s > 1)
   /// and rebuild the list.

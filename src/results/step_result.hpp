@@ -1,5 +1,5 @@
 #pragma once
-/// What a committed quasi-static step leaves behind (MODEL.md §5–6), and the
+/// What a committed quasi-static step leaves behind (docs/model.md §5–6), and the
 /// one table of its fields that every serialisation uses: the steps.csv row
 /// and its re-reading on restart, the HDF5 /macro record and step attributes,
 /// and the checkpoint's last two steps. Adding a field here adds it to all.

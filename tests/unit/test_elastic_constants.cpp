@@ -1,4 +1,4 @@
-// elastic_constants (MODEL.md §3): orthotropic reading (28) of D_e, isotropy
+// elastic_constants (docs/model.md §3): orthotropic reading (28) of D_e, isotropy
 // measures (29)–(32), analytic estimate (26)–(27), affine contribution (21).
 #include <gtest/gtest.h>
 

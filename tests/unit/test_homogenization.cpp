@@ -1,4 +1,4 @@
-// Elastic homogenization (MODEL.md §3) end to end, in process:
+// Elastic homogenization (docs/model.md §3) end to end, in process:
 // - simple cubic cells of touching spheres against the closed form of
 //   docs/derivations.md, including the even cell with its "gear" modes;
 // - a random packing made by an external DEM program: D_e symmetric positive
@@ -67,14 +67,14 @@ TEST_P(SimpleCubic, MatchesClosedForm) {
   // ν = 0, E = D11, G = D44 (the compliance of a diagonal D).
   EXPECT_NEAR(r.constants.nu_avg, 0, 1e-8);
   EXPECT_NEAR(r.constants.E_avg, M_PI * kN / 4, 1e-8);
-  // Gear modes (MODEL.md §1): φ_z = (−1)^(i+j) g(k) and the two other axes,
+  // Gear modes (docs/model.md §1): φ_z = (−1)^(i+j) g(k) and the two other axes,
   // n free values each, periodic only for even n.
   EXPECT_EQ(r.zero_energy_modes, n % 2 == 0 ? 3 * n : 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Cells, SimpleCubic, ::testing::Values(4, 5));
 
-/// The gear modes of MODEL.md §1 written out: they must be zero-energy modes of K.
+/// The gear modes of docs/model.md §1 written out: they must be zero-energy modes of K.
 TEST(SimpleCubicGears, GearVectorsHaveZeroEnergy) {
   const int n = 4;
   Model m;
@@ -244,7 +244,7 @@ TEST_P(RandomPacking, PropertiesOfDe) {
               ref.nullity, ref.gap_low, ref.gap_high);
   EXPECT_EQ(r.zero_energy_modes, ref.nullity);
   // Each kept particle with exactly 2 links has its free rotation about the
-  // line of its two links (MODEL.md §1): at least that many modes.
+  // line of its two links (docs/model.md §1): at least that many modes.
   EXPECT_GE(ref.nullity, m.stats.n_two_link);
   // D_e against the dense pseudo-inverse Schur complement.
   EXPECT_LT(rel(D, ref.D), 1e-8) << "PETSc D =\n" << D << "\ndense D =\n" << ref.D;

@@ -1,4 +1,4 @@
-// LinkDamagePlastic (MODEL.md §5, (33)–(37) with the corrected (34)) against
+// LinkDamagePlastic (docs/model.md §5, (33)–(37) with the corrected (34)) against
 // closed forms and hand computations; tangents against finite differences.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Link search (MODEL.md §1–2) against an O(N²) brute force over the images
+// Link search (docs/model.md §1–2) against an O(N²) brute force over the images
 // k ∈ {−2..2}³, and rattler removal on hand-made graphs.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// ParticleLink (MODEL.md §1): B of (5)–(6) in the rigid-motion-consistent form,
+// ParticleLink (docs/model.md §1): B of (5)–(6) in the rigid-motion-consistent form,
 // K = (A/L) Bᵀ D B (14), its 9 zero-energy modes, i↔j symmetry, independence of e_S1.
 #include <gtest/gtest.h>
 
@@ -18,7 +18,7 @@ const Mat3 kD = Vec3(1.7, 0.4, 0.4).asDiagonal();  // k_N, k_S, k_S (12)–(13)
 const Vec3 kBranch(0.9, -1.3, 0.6);                 // oblique, L ≈ 1.69
 const double kArea = 2.3;
 
-/// The facet jump of MODEL.md §1 written out independently: the facet point
+/// The facet jump of docs/model.md §1 written out independently: the facet point
 /// x_i + Δ moves with i as u_i + φ_i × Δ and with j as u_j − φ_j × Δ.
 Vec3 hand_jump(const Vec3& branch, const Vec12& d) {
   const Vec3 h = 0.5 * branch;

@@ -1,4 +1,4 @@
-// PeriodicLink (MODEL.md §2): the image moves by (7), T = [I₁₂ | T_E] (9)–(10),
+// PeriodicLink (docs/model.md §2): the image moves by (7), T = [I₁₂ | T_E] (9)–(10),
 // K̂ = Tᵀ K T (11); a macroscopic displacement gradient with the skew part taken
 // by the rotations strains every link affinely.
 #include <gtest/gtest.h>
@@ -105,7 +105,7 @@ TEST(PeriodicLink, NodesIncludeTheControlNode) {
 
 TEST(PeriodicLink, AffineFieldGivesEveryLinkTheAffineStrain) {
   // u = H x on the particles, φ = the axial vector of skew(H), E read from H
-  // (MODEL.md §2: H = [[Ex, Exy, 0], [0, Ey, Eyz], [Ezx, 0, Ez]]). Every link,
+  // (docs/model.md §2: H = [[Ex, Exy, 0], [0, Ey, Eyz], [Ezx, 0, Ez]]). Every link,
   // interior or crossing, then has ε = e_kᵀ sym(H) e_N: the affine strain.
   std::mt19937 g(3);
   std::uniform_real_distribution<double> u(-1, 1);

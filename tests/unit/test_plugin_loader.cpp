@@ -125,7 +125,7 @@ TEST(PluginLoader, BuiltInsAndPluginsShareOneRegistrationPath) {
 }
 
 TEST(PluginLoader, ExampleEqualsTheCompiledInLawWithoutFriction) {
-  // mu = tanphi = 0: the two laws are the same everywhere (MODEL.md §5, the study's case).
+  // mu = tanphi = 0: the two laws are the same everywhere (docs/model.md §5, the study's case).
   load_plugin(plugin("mohr_coulomb"), kWhere);
   const auto mc = material(std::string(kMc) + "0"), ldp = material(std::string(kLdp) + "0");
   // Tension through the peak (eps0 = 1e-4) into softening with shear, unloading

@@ -1,5 +1,5 @@
 // An out-of-tree link material: Mohr–Coulomb shear with the study's tension
-// damage (MODEL.md §5). Built as its own CMake project against an installed
+// damage (docs/model.md §5). Built as its own CMake project against an installed
 // LinkFEM (see CMakeLists.txt here and docs/writing-a-material.md) and loaded
 // by a deck with `Plugin "libmohr_coulomb.so"`.
 //

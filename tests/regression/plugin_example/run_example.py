@@ -9,7 +9,7 @@ Checks (each can fail):
  3. cell level, `Analysis quasistatic`: a periodic cell compressed isotropically
     (all strains driven), then sheared (E_xy driven):
     a. with mu = 0 the plug-in gives the same steps.csv as the compiled-in
-       LinkDamagePlastic with tanphi = 0 (the same law, MODEL.md §5);
+       LinkDamagePlastic with tanphi = 0 (the same law, docs/model.md §5);
     b. friction (mu 0.4) adds shear strength, and adds more under more confinement;
     c. quantitatively, on a simple cubic cell where every link's state is known in
        closed form: the plateau shear stress is g (c0 + mu k_N e), g = A/L^2, so
@@ -63,7 +63,7 @@ doc = open(os.path.join(source_dir, "docs/writing-a-material.md")).read()
 blocks = {}
 for part in doc.split("```")[1::2]:
     lang, _, body = part.partition("\n")
-    blocks.setdefault(lang.strip() or "deck", body)
+    blocks.setdefault({"": "deck", "text": "deck"}.get(lang.strip(), lang.strip()), body)
 brittle = os.path.join(work, "brittle")
 os.makedirs(brittle)
 with open(os.path.join(brittle, "CMakeLists.txt"), "w") as f:

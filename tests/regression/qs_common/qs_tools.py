@@ -82,7 +82,7 @@ def check_energy_balance(s, W):
 
 def damage_dissipation(k, kn, eps0, epsf, samples=20001):
     """Energy per unit volume a link dissipates by damage up to kappa = k under
-    the exponential law (MODEL.md (34)): D(k) = int 1/2 k_N kappa^2 d omega,
+    the exponential law (docs/model.md (34)): D(k) = int 1/2 k_N kappa^2 d omega,
     by the trapezoidal rule on `samples` points."""
     if k <= eps0:
         return 0.0
