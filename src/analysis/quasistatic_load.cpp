@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "deck/params.hpp"
+#include "deck/record_doc.hpp"
 
 namespace linkfem {
 
@@ -44,6 +45,18 @@ ParamSpec strain_spec() {
   s.integer("steps", "number of nominal increments").required().min(1);
   return s;
 }
+
+std::vector<RecordDoc> load_record_docs() {
+  RecordDoc d;
+  d.keyword = "Load";
+  d.form = "Load uniaxial|shear|strain key value ...";
+  d.doc = "One load segment, applied in file order from the state the previous one left: the driven "
+          "component goes to its target in `steps` nominal increments, the other five frame stresses stay "
+          "zero (`strain`: all six global strains prescribed).";
+  d.types = {{"uniaxial", uniaxial_spec()}, {"shear", shear_spec()}, {"strain", strain_spec()}};
+  return {d};
+}
+LINKFEM_REGISTER_RECORD_DOCS(load, load_record_docs);
 
 Vec3 vec3(const std::vector<double>& v) { return Vec3(v[0], v[1], v[2]); }
 

@@ -7,6 +7,7 @@
 #include <functional>
 #include <map>
 
+#include "deck/record_doc.hpp"
 #include "model/model_input.hpp"
 #include "util/error.hpp"
 
@@ -93,6 +94,21 @@ std::vector<double> numbers(const std::string& key, const List& l, bool integer,
   }
   return v;
 }
+
+std::vector<RecordDoc> sweep_record_docs() {
+  RecordDoc d;
+  d.keyword = "Sweep";
+  d.form = "Sweep KEY VALUE... [KEY VALUE...]";
+  d.doc = "The lists of an `Analysis sweep`: one homogenization per combination, one CSV row each. Each key "
+          "once per deck, in any Sweep record.";
+  d.extra_keys = {{"n", "integers", "particle counts of generated packings (with `seeds`)"},
+                  {"seeds", "integers >= 0", "generator seeds"},
+                  {"packings", "quoted paths", "packing files instead of n and seeds, relative to the deck"},
+                  {"ratio", "numbers >= 1", "interaction ratios I_R"},
+                  {"ksr", "numbers >= 0", "k_S/k_N values"}};
+  return {d};
+}
+LINKFEM_REGISTER_RECORD_DOCS(sweep, sweep_record_docs);
 
 }  // namespace
 

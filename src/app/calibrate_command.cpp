@@ -144,4 +144,6 @@ int calibrate_command(int argc, char** argv) {
   }, json_error);
 }
 
+const char* calibrate_usage() { return kCalibrateUsage; }
+
 }  // namespace linkfem

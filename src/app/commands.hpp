@@ -16,7 +16,13 @@ int sweep_command(int argc, char** argv);
 /// stiffnesses k_N, k_S that reproduce E, nu (src/analysis/calibrate.hpp).
 int calibrate_command(int argc, char** argv);
 
-/// `linkfem --list`: print the registered materials and elements.
+/// `linkfem --list [--plugin LIB]... [--markdown]`: print the registered materials,
+/// elements and analyses; --markdown: the whole reference (docs/deck-reference.md).
 int list_command(int argc, char** argv);
+
+/// The usage texts of pack, sweep and calibrate (their --help), for the reference.
+const char* pack_usage();
+const char* sweep_usage();
+const char* calibrate_usage();
 
 }  // namespace linkfem

@@ -1,9 +1,11 @@
-// `linkfem --list [--plugin LIB]...`: what is registered, with each class's
-// parameters and where it comes from ("built-in" or the plug-in's path).
+// `linkfem --list [--plugin LIB]... [--markdown]`: what is registered, with each
+// class's parameters and where it comes from ("built-in" or the plug-in's path);
+// --markdown prints the reference of docs/deck-reference.md instead.
 #include <cstdio>
 #include <string>
 
 #include "app/commands.hpp"
+#include "app/deck_reference.hpp"
 #include "registry/analysis_registry.hpp"
 #include "registry/element_registry.hpp"
 #include "registry/material_registry.hpp"
@@ -13,16 +15,25 @@ namespace linkfem {
 
 int list_command(int argc, char** argv) {
   // argv[0] is "--list"; the plug-ins named here are listed with the built-ins.
+  bool markdown = false;
   try {
     for (int a = 1; a < argc; ++a) {
       const std::string s = argv[a];
+      if (s == "--markdown") {
+        markdown = true;
+        continue;
+      }
       if (s != "--plugin" || a + 1 >= argc)
-        throw InputError("linkfem --list accepts only '--plugin LIB' options, got '" + s + "'");
+        throw InputError("linkfem --list accepts only '--plugin LIB' and '--markdown', got '" + s + "'");
       find_and_load_plugin(argv[++a], "", SourceLoc{});
     }
   } catch (const InputError& e) {
     std::fprintf(stderr, "linkfem: error: %s\n", e.what());
     return 1;
+  }
+  if (markdown) {
+    std::fputs(deck_reference_markdown().c_str(), stdout);
+    return 0;
   }
   std::printf("Materials:\n");
   for (const auto& name : MaterialRegistry::instance().names()) {

@@ -170,4 +170,6 @@ int pack_command(int argc, char** argv) {
   }
 }
 
+const char* pack_usage() { return kPackUsage; }
+
 }  // namespace linkfem

@@ -127,4 +127,6 @@ int sweep_command(int argc, char** argv) {
   });
 }
 
+const char* sweep_usage() { return kSweepUsage; }
+
 }  // namespace linkfem

@@ -1,6 +1,7 @@
 /// Declared parameters: the declaration builder, the validated values and the
 /// one validation pass over a record (docs/architecture.md, "Data flow").
 #include "deck/params.hpp"
+#include "deck/param_text.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -28,6 +29,8 @@ std::string join(const std::vector<std::string>& words, const std::string& sep =
   return s;
 }
 
+}  // namespace
+
 std::string type_name(const ParamDecl& d) {
   static const char* names[] = {"real", "integer", "string", "word", "flag"};
   std::string s = names[static_cast<int>(d.type)];
@@ -42,6 +45,17 @@ std::string range_text(const ParamDecl& d) {
   if (std::isfinite(d.max)) parts.push_back("<= " + format_number(d.max));
   return join(parts, " and ");
 }
+
+std::string default_text(const ParamDecl& d) {
+  if (d.required) return "required";
+  if (!d.has_default) return "";
+  if (d.type == ParamType::String || d.type == ParamType::Word) return "\"" + d.default_text + "\"";
+  std::vector<std::string> v;
+  for (double x : d.default_numbers) v.push_back(format_number(x));
+  return join(v, " ");
+}
+
+namespace {
 
 bool in_range(const ParamDecl& d, double v) {
   return (d.min_exclusive ? v > d.min : v >= d.min) && v <= d.max;
@@ -196,16 +210,7 @@ std::string ParamSpec::describe(const std::string& indent) const {
   }
   std::string out;
   for (const auto& d : decls_) {
-    std::string status = "optional";
-    if (d.required)
-      status = "required";
-    else if (d.has_default && (d.type == ParamType::String || d.type == ParamType::Word))
-      status = "default \"" + d.default_text + "\"";
-    else if (d.has_default) {
-      std::vector<std::string> v;
-      for (double x : d.default_numbers) v.push_back(format_number(x));
-      status = "default " + join(v, " ");
-    }
+    const std::string status = d.required ? "required" : d.has_default ? "default " + default_text(d) : "optional";
     const std::string range = range_text(d);
     std::string name = d.name, type = type_name(d);
     name.resize(name_w, ' ');

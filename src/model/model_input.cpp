@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include "deck/record_doc.hpp"
 #include "packing/generator.hpp"
 #include "packing/packing_io.hpp"
 #include "registry/analysis_registry.hpp"
@@ -98,6 +99,52 @@ void check_length_range(const Packing& p, const SourceLoc& where, const std::str
        "would over- or underflow double precision); rescale the lengths, e.g. to R = 1";
   throw InputError(where, m.str());
 }
+
+RecordDoc model_record_doc(const std::string& keyword) {
+  RecordDoc d;
+  d.keyword = keyword;
+  if (keyword == "Cell") {
+    d.form = "Cell C | Cell Cx Cy Cz";
+    d.doc = "Sides of the periodic cell (length); one value is a cube. Optional when the packing file has a "
+            "'# cell' line.";
+  } else if (keyword == "Packing") {
+    d.form = "Packing file \"PATH\" | Packing generate n N [seed S] [radius R]";
+    d.doc = "The particles: a packing file (relative to the deck) or a jammed packing made by the generator "
+            "(docs/packing.md).";
+    d.types = {{"", packing_spec()}};
+  } else if (keyword == "Links") {
+    d.form = "Links ratio I_R material ID [area A] [element NAME] [periodic_element NAME]";
+    d.doc = "Link every pair of particles with L <= 2 I_R R, through every periodic image (docs/model.md section 1-2).";
+    d.types = {{"", links_spec()}};
+  } else if (keyword == "Particle") {
+    d.form = "Particle ID coords X Y Z radius R";
+    d.doc = "One particle given explicitly (instead of a Packing record; needs a Cell record).";
+    d.types = {{"", particle_spec()}};
+  } else if (keyword == "Link") {
+    d.form = "Link ID particles I J [image KX KY KZ] material M [area A]";
+    d.doc = "One link given explicitly, from particle I to the image of particle J shifted by k = (KX, KY, KZ) cells.";
+    d.types = {{"", link_spec()}};
+  } else if (keyword == "Output") {
+    d.form = "Output dir \"PATH\"";
+    d.doc = "The output folder, relative to the deck. Without this record: out/DECKNAME beside the deck "
+            "(DECKNAME: the deck's file name without its extension). `-o OUTDIR` on the command line "
+            "overrides both and is relative to the working directory.";
+    d.types = {{"", output_spec()}};
+  } else if (keyword == "Plugin") {
+    d.form = "Plugin \"LIB.so\"";
+    d.doc = "Load a material plug-in: relative to the deck, then on LINKFEM_PLUGIN_PATH "
+            "(docs/writing-a-material.md).";
+  }
+  return d;
+}
+
+std::vector<RecordDoc> model_record_docs() {
+  std::vector<RecordDoc> out;
+  for (const auto& kw : kModelRecords)
+    if (kw != "Analysis" && kw != "Material") out.push_back(model_record_doc(kw));
+  return out;
+}
+LINKFEM_REGISTER_RECORD_DOCS(model, model_record_docs);
 
 }  // namespace
 
