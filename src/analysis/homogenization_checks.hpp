@@ -2,7 +2,7 @@
 /// The checks a homogenization's result must pass before it is reported: a D_e
 /// that is singular (the links do not carry load under some macroscopic
 /// strain), any reported number that is not finite, and a Love–Weber average
-/// (MODEL.md §3) that disagrees with the reactions. Each throws: a wrong or
+/// (docs/model.md §3) that disagrees with the reactions. Each throws: a wrong or
 /// meaningless number never leaves with exit status 0.
 #include <string>
 
