@@ -33,6 +33,7 @@ const OptionDoc kDeckCommandOptions[] = {
     {"--plugin", "LIB", "—", "load a material plug-in (relative to the working directory, then LINKFEM_PLUGIN_PATH); repeatable"},
     {"--max-input-mb", "N", "256", "largest deck or packing file read, in MiB"},
     {"--restart", "FILE.h5", "—", "continue a quasistatic run from its checkpoint.h5 (docs/hdf5.md)"},
+    {"--overwrite", "(flag)", "off", "replace an earlier run's files in the output folder (without it such a folder is refused)"},
 };
 
 const OptionDoc kLinkfemOptions[] = {
