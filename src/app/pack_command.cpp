@@ -68,10 +68,11 @@ void check_output_file(const std::string& out) {
   std::remove(tmp.c_str());
 }
 
-/// Bytes per particle at the generator's peak, measured (peak RSS of `linkfem
-/// pack` at N = 2·10⁴ and 2·10⁵, less the program's own ~30 MB, rounded up):
-/// positions, radii, FIRE's velocities and forces, the cell and neighbour lists.
-constexpr double kPackBytesPerParticle = 1000;
+/// Bytes per particle at the generator's peak: the peak RSS of `linkfem pack`
+/// grew from 40 MB at N = 2·10⁴ to 67 MB at N = 8·10⁴, ~450 bytes per
+/// particle above the program's own ~31 MB (positions, radii, FIRE's
+/// velocities and forces, the cell and neighbour lists); rounded up.
+constexpr double kPackBytesPerParticle = 500;
 
 /// Refuse a packing that cannot fit in memory before allocating it (a
 /// std::bad_alloc deep in the generator says neither why nor how much).

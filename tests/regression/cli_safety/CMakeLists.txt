@@ -20,7 +20,7 @@ set(out ${CMAKE_CURRENT_BINARY_DIR})
 linkfem_expect_exit(unused_petsc_option 0 "Option left: name:-ksp_typ value: cg"
                     ${PROJECT_SOURCE_DIR}/inputs/rve_elastic.in -ksp_typ cg -o ${out}/unused --overwrite)
 # A packing that cannot fit in memory is refused with the figure, at once.
-linkfem_expect_exit(pack_too_large 1 "pack: --n 2000000000 needs about 2e+03 GB of memory"
+linkfem_expect_exit(pack_too_large 1 "pack: --n 2000000000 needs about 1e+03 GB of memory"
                     pack --n 2000000000 --seed 1 --out ${out}/never.txt)
 # The packing's file is checked before the packing is made (minutes at N = 10⁶).
 linkfem_expect_exit(pack_out_folder 1 "pack: --out 'decks' is a folder, expected the name of the packing file to write"
