@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "analysis/elastic_constants.hpp"
 #include "elements/particle_link.hpp"
 #include "fem/affine_field.hpp"
 #include "fem/linear_solver.hpp"
@@ -35,7 +36,8 @@ QuasiStaticSolver::QuasiStaticSolver(const Model& model, QuasiStaticSettings set
   // damage, fixed within a step, the energy constraint of dissipation control
   // has no solution that releases energy (tried: the strain runs off to where
   // the cell is elastic again). A snap-back is passed in steps of min_factor.
-  if (settings_.integration == Integration::Implex) settings_.dissipation_after_peak = false;
+  implex_ = settings_.integration == Integration::Implex;
+  if (implex_) settings_.dissipation_after_peak = false;
   assembler_ = std::make_unique<Assembler>(model_, history_);
   e0_ = PetscInt(kDofsPerNode * model_.control_node);
   for (int r = 0; r + 1 < int(model_.node_begin.size()); ++r)
@@ -138,12 +140,23 @@ QuasiStaticSolver::QuasiStaticSolver(const Model& model, QuasiStaticSettings set
   LF_PETSC(SNESSetType(snes_, SNESNEWTONLS));
   LF_PETSC(SNESSetFunction(snes_, nullptr, &QuasiStaticSolver::form_function, this));
   LF_PETSC(SNESSetJacobian(snes_, J_, P_, &QuasiStaticSolver::form_jacobian, this));
+  LF_PETSC(SNESSetConvergenceTest(snes_, &QuasiStaticSolver::converged, this, nullptr));
   KSP ksp;
   LF_PETSC(SNESGetKSP(snes_, &ksp));
-  LF_PETSC(KSPSetType(ksp, KSPGMRES));
-  LF_PETSC(KSPSetPCSide(ksp, PC_RIGHT));
-  LF_PETSC(KSPGMRESSetOrthogonalization(ksp, KSPGMRESModifiedGramSchmidtOrthogonalization));
-  LF_PETSC(KSPGMRESSetRestart(ksp, 60));
+  if (implex_) {
+    // The IMPL-EX tangent is the secant of the extrapolated history,
+    // symmetric and, with the prescribed rows eliminated, positive definite
+    // (semi-definite on the zero-energy modes, which the stabilised
+    // preconditioner keeps away): CG, converging on the true residual.
+    for (Mat A : {J_.get(), P_.get()}) LF_PETSC(MatSetOption(A, MAT_SYMMETRIC, PETSC_TRUE));
+    LF_PETSC(KSPSetType(ksp, KSPCG));
+    LF_PETSC(KSPSetNormType(ksp, KSP_NORM_UNPRECONDITIONED));
+  } else {
+    LF_PETSC(KSPSetType(ksp, KSPGMRES));
+    LF_PETSC(KSPSetPCSide(ksp, PC_RIGHT));
+    LF_PETSC(KSPGMRESSetOrthogonalization(ksp, KSPGMRESModifiedGramSchmidtOrthogonalization));
+    LF_PETSC(KSPGMRESSetRestart(ksp, 60));
+  }
   LF_PETSC(KSPSetTolerances(ksp, 1e-10, 1e-300, PETSC_DEFAULT, 500));
   PC pc;
   LF_PETSC(KSPGetPC(ksp, &pc));
@@ -224,8 +237,10 @@ void QuasiStaticSolver::residual(Vec x, Vec F) {
                         value_word(bad.value) + " at " + dof_description(model_, bad.row, DofMeaning::Displacement) +
                         (bad.row / kDofsPerNode == model_.control_node ? " (load frame)" : ""));
   LF_PETSC(MatMult(M_, x, work_));
-  if (!assembler_->assemble(work_, fint_, nullptr, jacobian_kind_))
-    throw OutsideDomain("a link material reported an inadmissible state");
+  const double t0 = MPI_Wtime();
+  const bool admissible = assembler_->assemble(work_, fint_, nullptr, evaluation());
+  work_stats_.assembly_s += MPI_Wtime() - t0;
+  if (!admissible) throw OutsideDomain("a link material reported an inadmissible state");
   LF_PETSC(MatMultTranspose(M_, fint_, F));
   PetscScalar* f;
   const PetscScalar *xa, *xb;
@@ -262,7 +277,8 @@ std::string QuasiStaticSolver::nonfinite_residual(Vec x, Vec F) {
 
 void QuasiStaticSolver::jacobian(Vec x, Mat J, Mat P) {
   LF_PETSC(MatMult(M_, x, work_));
-  assembler_->assemble(work_, nullptr, Kg_, jacobian_kind_);
+  const double t0 = MPI_Wtime();
+  assembler_->assemble(work_, nullptr, Kg_, evaluation());
   Mat kr = Kr_.get();
   LF_PETSC(MatPtAP(Kg_, M_, MAT_REUSE_MATRIX, 1.0, &kr));
   LF_PETSC(MatCopy(Kr_, J, SAME_NONZERO_PATTERN));
@@ -287,10 +303,67 @@ void QuasiStaticSolver::jacobian(Vec x, Mat J, Mat P) {
     LF_PETSC(MatAssemblyBegin(J, MAT_FINAL_ASSEMBLY));
     LF_PETSC(MatAssemblyEnd(J, MAT_FINAL_ASSEMBLY));
   }
-  if (P != J) {
-    LF_PETSC(MatCopy(J, P, SAME_NONZERO_PATTERN));
-    LF_PETSC(MatDiagonalSet(P, shift_, ADD_VALUES));
+  work_stats_.assembly_s += MPI_Wtime() - t0;
+  if (P == J) return;
+  // The preconditioner is kept across Newton iterations and steps while it
+  // serves: P_ is left untouched (PETSc then skips the set-up) until a linear
+  // solve fails or takes more than twice the iterations of the first solve
+  // after the last set-up (at least kLagIterations).
+  KSP ksp;
+  LF_PETSC(SNESGetKSP(snes_, &ksp));
+  PetscInt last = 0;
+  KSPConvergedReason kr_reason = KSP_CONVERGED_ITERATING;
+  LF_PETSC(KSPGetIterationNumber(ksp, &last));
+  LF_PETSC(KSPGetConvergedReason(ksp, &kr_reason));
+  if (rebuild_its_ < 0) rebuild_its_ = std::max<PetscInt>(kLagIterations, 2 * last);  // first solve after a set-up
+  else if (kr_reason < 0 || last > rebuild_its_) rebuild_pc_ = true;
+  if (!rebuild_pc_) return;
+  const double t1 = MPI_Wtime();
+  LF_PETSC(MatCopy(J, P, SAME_NONZERO_PATTERN));
+  LF_PETSC(MatDiagonalSet(P, shift_, ADD_VALUES));
+  LF_PETSC(KSPSetOperators(ksp, J, P));
+  LF_PETSC(KSPSetUp(ksp));
+  work_stats_.pc_setup_s += MPI_Wtime() - t1;
+  ++work_stats_.pc_setups;
+  rebuild_pc_ = false;
+  rebuild_its_ = -1;
+}
+
+double QuasiStaticSolver::free_stress_residual(Vec F) const {
+  double worst = 0;
+  if (model_.rank() == control_owner_) {
+    const PetscScalar* f;
+    PetscInt lo;
+    LF_PETSC(VecGetOwnershipRange(F, &lo, nullptr));
+    LF_PETSC(VecGetArrayRead(F, &f));
+    for (int i = 0; i < 6; ++i) {
+      const PetscInt row = e0_ + i;
+      const bool prescribed = std::find(rows_.begin(), rows_.end(), row) != rows_.end();
+      const bool constraint = dissipation_ && i == frame_.driven;
+      if (!prescribed && !constraint) worst = std::max(worst, std::abs(f[row - lo]));
+    }
+    LF_PETSC(VecRestoreArrayRead(F, &f));
   }
+  MPI_Allreduce(MPI_IN_PLACE, &worst, 1, MPI_DOUBLE, MPI_MAX, model_.comm);
+  return worst;
+}
+
+PetscErrorCode QuasiStaticSolver::converged(SNES snes, PetscInt it, PetscReal xnorm, PetscReal snorm,
+                                            PetscReal fnorm, SNESConvergedReason* reason, void* ctx) {
+  auto* self = static_cast<QuasiStaticSolver*>(ctx);
+  PetscCall(SNESConvergedDefault(snes, it, xnorm, snorm, fnorm, reason, nullptr));
+  if (*reason <= 0 || self->free_tolerance_ <= 0) return 0;
+  Vec F;
+  PetscCall(SNESGetFunction(snes, &F, nullptr, nullptr));
+  try {
+    if (self->free_stress_residual(F) <= self->free_tolerance_) return 0;
+  } catch (const std::exception& e) {
+    SETERRQ(self->model_.comm, PETSC_ERR_LIB, "%s", e.what());
+  }
+  PetscInt max_it = 0;
+  PetscCall(SNESGetTolerances(snes, nullptr, nullptr, nullptr, &max_it, nullptr));
+  *reason = it >= max_it ? SNES_DIVERGED_MAX_IT : SNES_CONVERGED_ITERATING;
+  return 0;
 }
 
 PetscErrorCode QuasiStaticSolver::form_function(SNES snes, Vec x, Vec F, void* ctx) {
@@ -342,7 +415,7 @@ std::string QuasiStaticSolver::rejection_reason(SNESConvergedReason reason, Pets
 
 StepResult QuasiStaticSolver::evaluate_state(Vec u) {
   StepResult r;
-  assembler_->assemble(u, fint_, nullptr, settings_.tangent);
+  assembler_->assemble(u, fint_, nullptr, implex_ ? evaluation() : Evaluation::implicit(settings_.tangent));
   r.E = control_values(u);
   r.S = control_values(fint_) / model_.volume;
   r.S_frame = frame_.R.transpose() * r.S;
@@ -368,24 +441,60 @@ double QuasiStaticSolver::extrapolation_ratio(const StepResult& last, int segmen
   return last.increment != 0 ? std::abs(planned / last.increment) : 1.0;
 }
 
+Vec6 QuasiStaticSolver::love_weber_stress(Vec u, const Evaluation& how) {
+  Mat3 s = Mat3::Zero();
+  assembler_->for_each_link(u, how, [&](const LinkState& ls) {
+    const auto& pl = ls.link->element->link();
+    s += pl.facet_force(ls.stress) * (2.0 * pl.half_branch()).transpose();
+  });
+  MPI_Allreduce(MPI_IN_PLACE, s.data(), 9, MPI_DOUBLE, MPI_SUM, model_.comm);
+  return voigt(0.5 * (s + s.transpose()) / model_.volume);
+}
+
 double QuasiStaticSolver::extrapolation_error(Vec u, const StepResult& r, double peak) {
-  // The implicit stresses at the step's strains (the trial history they write
-  // is the one the extrapolated evaluation wrote: both are the implicit update).
-  const double ratio = assembler_->extrapolation();
-  assembler_->set_extrapolation(-1);
-  assembler_->assemble(u, fint_, nullptr, TangentKind::Elastic);
-  assembler_->set_extrapolation(ratio);
-  const Vec6 S = control_values(fint_) / model_.volume;
-  const int kd = frame_.driven;
-  double diff, scale;
-  if (kd >= 0) {
-    diff = std::abs((frame_.R.transpose() * S)[kd] - r.S_frame[kd]);
-    scale = std::max(peak, std::abs(r.S_frame[kd]));
-  } else {
-    diff = (S - r.S).norm();
-    scale = std::max(peak, r.S.norm());
+  // Both passes write the same trial history (the implicit update).
+  const Vec6 implicit = love_weber_stress(u, Evaluation::implicit(TangentKind::Elastic));
+  const Vec6 extrapolated = love_weber_stress(u, evaluation());
+  const double scale = std::max(peak, r.S.norm());
+  return scale > 0 ? (implicit - extrapolated).norm() / scale : 0.0;
+}
+
+bool QuasiStaticSolver::relax(long step, double peak, int max_solves, StepResult* r, PetscInt* its, PetscInt* lits,
+                              int* solves, std::string* why) {
+  // The load held and the history of the last solution taken as the one the
+  // stress comes from (ratio 0): a secant fixed-point iteration towards the
+  // implicit equilibrium at this load, one linear solve each. It converges as
+  // damage is monotone and bounded; a snap-back the driven strain jumps past
+  // is passed here, the energy it releases counted as dissipated.
+  const double ratio = implex_ratio_;
+  implex_ratio_ = 0;
+  for (int k = 1; k <= max_solves; ++k) {
+    *solves = k;
+    history_.relax();
+    LF_PETSC(VecCopy(x_, xbar_));
+    PetscInt n = 0, l = 0;
+    const SNESConvergedReason reason = solve_step(step, &n, &l);
+    *its += n, *lits += l;
+    ++work_stats_.relaxations;
+    if (reason <= 0) {
+      *why = "IMPL-EX correction " + std::to_string(k) + ": " + rejection_reason(reason, n);
+      implex_ratio_ = ratio;
+      return false;
+    }
+    LF_PETSC(MatMult(M_, x_, work_));
+    *r = evaluate_state(work_);
+    r->implex_error = extrapolation_error(work_, *r, peak);
+    if (r->implex_error <= settings_.implex_tolerance) {
+      implex_ratio_ = ratio;
+      return true;
+    }
   }
-  return scale > 0 ? diff / scale : 0.0;
+  char text[160];
+  std::snprintf(text, sizeof text, "IMPL-EX error %.3g > %.3g after %d corrections at this load",
+                r->implex_error, settings_.implex_tolerance, max_solves);
+  *why = text;
+  implex_ratio_ = ratio;
+  return false;
 }
 
 void QuasiStaticSolver::restore(const QuasiStaticProgress& p, const std::vector<double>& xc,
@@ -452,7 +561,7 @@ QuasiStaticOutcome QuasiStaticSolver::run(const std::vector<LoadSegment>& segmen
   const bool resume = resume_;
   resume_ = false;
   const bool implex = settings_.integration == Integration::Implex;
-  if (implex) assembler_->set_extrapolation(0.0);
+  implex_ratio_ = 0;
   StepResult last = resume ? progress_.last : evaluate_state(u_);
   long step = resume ? progress_.step : 0;
   for (size_t si = resume ? progress_.segment : 0; si < segments.size(); ++si) {
@@ -528,7 +637,14 @@ QuasiStaticOutcome QuasiStaticSolver::run(const std::vector<LoadSegment>& segmen
       }
       if (implex) {
         const double planned = (lam_next - lambda) * (kd >= 0 ? seg.target - a0 : (seg.target_all - eps_start).norm());
-        assembler_->set_extrapolation(extrapolation_ratio(last, int(si + 1), planned));
+        implex_ratio_ = extrapolation_ratio(last, int(si + 1), planned);
+      }
+      // The free frame-stress rows (V × stress) to 1e-9 of the stress level,
+      // which is at most the peak: never more than 1e-9 of the final peak.
+      {
+        const double e_next = kd >= 0 ? std::abs(a0 + lam_next * (seg.target - a0)) : std::abs(last.E_load);
+        free_tolerance_ =
+            kFreeStressTolerance * model_.volume * std::max({peak, std::abs(last.S_load), 1e-2 * kmax * e_next});
       }
       PetscInt its = 0, lits = 0;
       SNESConvergedReason reason = solve_step(step + 1, &its, &lits);
@@ -549,15 +665,16 @@ QuasiStaticOutcome QuasiStaticSolver::run(const std::vector<LoadSegment>& segmen
           ok = false;
       }
       std::string implex_why;
+      int relaxations = 0;
       if (ok && implex) {
+        // Over the tolerance: corrected at the same load, a few times on a
+        // normal step (more and the step is cut), without limit but
+        // kMaxRelaxations at the smallest one (snap-backs).
         r.implex_error = extrapolation_error(work_, r, peak);
-        if (r.implex_error > settings_.implex_tolerance && factor > settings_.control.min_factor * (1 + 1e-12)) {
-          char text[96];
-          std::snprintf(text, sizeof text, "IMPL-EX extrapolation error %.3g > %.3g", r.implex_error,
-                        settings_.implex_tolerance);
-          implex_why = text;
-          ok = false;
-        }
+        const bool smallest = factor <= settings_.control.min_factor * (1 + 1e-12);
+        if (r.implex_error > settings_.implex_tolerance)
+          ok = relax(step + 1, peak, smallest ? kMaxRelaxations : kStepRelaxations, &r, &its, &lits, &relaxations,
+                     &implex_why);
       }
       if (ok && dissipation_) {
         const double e_new = control_values(x_)[kd];
@@ -565,7 +682,7 @@ QuasiStaticOutcome QuasiStaticSolver::run(const std::vector<LoadSegment>& segmen
           // Finish the segment under strain control at the target.
           dissipation_ = false;
           rows_ = all_rows;
-          history_.rollback();
+          history_.abandon_step();
           lambda = std::clamp((last.E_load - a0) / (seg.target - a0), 0.0, 1.0);
           factor = std::max((1.0 - lambda) / dl, settings_.control.min_factor);
           continue;
@@ -573,7 +690,7 @@ QuasiStaticOutcome QuasiStaticSolver::run(const std::vector<LoadSegment>& segmen
       }
       if (!ok) {
         forced_done = forced_done || forced;
-        history_.rollback();
+        history_.abandon_step();
         ++cuts;
         easy = 0;
         double& f = dissipation_ ? tau_factor : factor;
@@ -689,7 +806,7 @@ QuasiStaticOutcome QuasiStaticSolver::run(const std::vector<LoadSegment>& segmen
       // Growth: double after a run of easy steps; under strain control stay on
       // the grid of the doubled step so that the nominal load levels are reached exactly.
       // (IMPL-EX: and the extrapolation error is well below its tolerance.)
-      const bool accurate = !implex || r.implex_error <= 0.5 * settings_.implex_tolerance;
+      const bool accurate = !implex || relaxations <= 1;
       easy = its <= settings_.control.easy_iterations && accurate ? easy + 1 : 0;
       if (dissipation_) {
         // Δτ may grow past its start value: once the crack runs, the cell mostly

@@ -116,6 +116,15 @@ struct QuasiStaticProgress {
 /// smaller step often does not (quasistatic_retry.cpp).
 bool stalled_newton(SNESConvergedReason reason);
 
+/// Where a run's linear-algebra work went (this rank's clock; counts agree
+/// across ranks): Newton and Krylov iterations, preconditioner set-ups, and
+/// seconds in assembly (residuals and Jacobians), preconditioner set-up and
+/// the Krylov iterations.
+struct SolverWork {
+  long newton_its = 0, krylov_its = 0, pc_setups = 0, relaxations = 0;
+  double assembly_s = 0, pc_setup_s = 0, krylov_s = 0, total_s = 0;
+};
+
 class QuasiStaticSolver {
  public:
   /// Collective. Builds the matrices and the SNES (options prefix none).
@@ -147,6 +156,8 @@ class QuasiStaticSolver {
                const std::vector<double>& history, const std::vector<double>& previous);
   /// Description of the SNES/KSP/PC in use.
   std::string solver_description() const;
+  /// The work of run() so far.
+  const SolverWork& work() const { return work_stats_; }
   /// Where run() reports each rejected attempt of a step (the SNES and KSP
   /// reasons in words, and what was not finite, if anything), one line each,
   /// on all ranks. Unset: silent.
@@ -154,6 +165,18 @@ class QuasiStaticSolver {
 
  private:
   static PetscErrorCode form_function(SNES, Vec x, Vec F, void* ctx);
+  /// SNES's own test, and then the free frame-stress rows (the mixed control)
+  /// below free_tolerance_: a step is never committed with them unconverged.
+  static PetscErrorCode converged(SNES, PetscInt it, PetscReal xnorm, PetscReal snorm, PetscReal fnorm,
+                                  SNESConvergedReason* reason, void* ctx);
+  double free_stress_residual(Vec F) const;  // max |F| over the free control rows, on all ranks
+  /// How the residual and Jacobian evaluate the materials in this attempt.
+  Evaluation evaluation() const {
+    return implex_ ? Evaluation::implex(implex_ratio_) : Evaluation::implicit(jacobian_kind_);
+  }
+  /// The Love–Weber average (1/V) Σ A L sym(t ⊗ n) of the link stresses at u
+  /// evaluated as `how`, over every link of every rank (Voigt).
+  Vec6 love_weber_stress(Vec u, const Evaluation& how);
   static PetscErrorCode form_jacobian(SNES, Vec x, Mat J, Mat P, void* ctx);
   void residual(Vec x, Vec F);
   void jacobian(Vec x, Mat J, Mat P);
@@ -165,9 +188,20 @@ class QuasiStaticSolver {
   /// the last one's (0 at a segment's first step: no extrapolation across a
   /// change of load path).
   double extrapolation_ratio(const StepResult& last, int segment, double planned) const;
-  /// IMPL-EX: the extrapolation error of the solution u whose equilibrium
-  /// state is r (implex_tolerance). Leaves the trial history as it was.
+  /// IMPL-EX: the extrapolation error of the solution u (implex_tolerance):
+  /// the Love–Weber stress of the implicit update less that of the
+  /// extrapolated stresses, all six components, over max(peak, |S|). Every
+  /// link enters, interior ones too. Leaves the trial history as it was.
   double extrapolation_error(Vec u, const StepResult& r, double peak);
+  /// IMPL-EX, a step over implex_tolerance: solve it again at the same load
+  /// with the history of its solution until the error is within the
+  /// tolerance (r, its, lits, solves updated), at most max_solves times, or
+  /// say why not (false).
+  bool relax(long step, double peak, int max_solves, StepResult* r, PetscInt* its, PetscInt* lits, int* solves,
+             std::string* why);
+  static constexpr int kStepRelaxations = 8, kMaxRelaxations = 500;
+  /// The free frame-stress rows converge to this fraction of the stress level.
+  static constexpr double kFreeStressTolerance = 1e-9;
   std::string nonfinite_residual(Vec x, Vec F);
   std::string rejection_reason(SNESConvergedReason reason, PetscInt its) const;
   /// One step from the predictor in x_ (= xbar_): SNES, then the retries of
@@ -191,6 +225,9 @@ class QuasiStaticSolver {
   static void use_direct_factorisation(PC pc);
   /// GAMG on the particle rows, LU on the frame rows, additively (beyond kDirectDofs).
   void use_split_preconditioner(PC pc);
+  /// The least iteration count of a linear solve that makes the next Newton
+  /// iteration rebuild the preconditioner (jacobian()).
+  static constexpr PetscInt kLagIterations = 15;
   /// Cells up to this many DOFs are factorised directly by default (N = 200).
   static constexpr PetscInt kDirectDofs = 1206;
   /// The largest system fallback_direct() factorises (N ≈ 4 000 particles).
@@ -225,6 +262,14 @@ class QuasiStaticSolver {
   PetscKSP iterative_ksp_;  // the SNES's own KSP while direct_ksp_ stands in for it
   bool direct_retry_ = false;   // this step fell back to the factorisation
   std::function<void(const std::string&)> notice_;
+  bool implex_ = false;       // settings_.integration == Implex
+  double implex_ratio_ = 0;   // IMPL-EX step ratio of the attempt in progress
+  double free_tolerance_ = 0; // of the free control rows (forces: V × stress)
+  // Preconditioner lagging: P_ (and with it the preconditioner) is rebuilt only
+  // when the last linear solve took more than rebuild_its_ iterations or failed.
+  bool rebuild_pc_ = true;
+  PetscInt rebuild_its_ = 0;
+  SolverWork work_stats_;
 };
 
 }  // namespace linkfem

@@ -271,6 +271,14 @@ class QuasiStaticRunner : public AnalysisRunner {
         std::printf("warning: %s\n", w);
         warn(w);
       }
+      const SolverWork& w = solver.work();
+      const double its = double(std::max(1L, w.newton_its));
+      std::printf("solver work: %ld Newton iterations, %.1f Krylov iterations and %.3f preconditioner set-ups per "
+                  "Newton iteration, %ld IMPL-EX relaxations; %.1f s in the solver: %.0f %% assembly, %.0f %% "
+                  "preconditioner set-up, %.0f %% Krylov\n",
+                  w.newton_its, double(w.krylov_its) / its, double(w.pc_setups) / its, w.relaxations, w.total_s,
+                  100 * w.assembly_s / std::max(w.total_s, 1e-300), 100 * w.pc_setup_s / std::max(w.total_s, 1e-300),
+                  100 * (w.total_s - w.assembly_s - w.pc_setup_s) / std::max(w.total_s, 1e-300));
       if (outcome == QuasiStaticOutcome::Stopped) std::printf("stopped: %s\n", message.c_str());
       if (outcome == QuasiStaticOutcome::Separated) std::printf("%s\n", message.c_str());
       if (picture) std::printf("crack picture: %s (%ld broken links)\n", crack.c_str(), last.n_broken);

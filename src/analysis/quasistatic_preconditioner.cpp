@@ -130,6 +130,8 @@ void QuasiStaticSolver::restore_preconditioner() {
   iterative_ksp_.reset();
   // The factorisation is not kept between steps: it is memory of O(N^{4/3}).
   LF_PETSC(KSPReset(direct_ksp_));
+  // P_ changed under the factorisation: the iterative preconditioner is stale.
+  rebuild_pc_ = true;
 }
 
 }  // namespace linkfem

@@ -24,13 +24,17 @@ SNESConvergedReason QuasiStaticSolver::attempt(PetscInt* its, PetscInt* lits) {
   LF_PETSC(VecCopy(xbar_, x_));
   history_.rollback();
   fault_.clear();
+  const double t0 = MPI_Wtime();
   LF_PETSC(SNESSolve(snes_, nullptr, x_));
+  work_stats_.total_s += MPI_Wtime() - t0;
   SNESConvergedReason reason;
   PetscInt n = 0, l = 0;
   LF_PETSC(SNESGetConvergedReason(snes_, &reason));
   LF_PETSC(SNESGetIterationNumber(snes_, &n));
   LF_PETSC(SNESGetLinearSolveIterations(snes_, &l));
   *its += n, *lits += l;
+  work_stats_.newton_its += n;
+  work_stats_.krylov_its += l;
   return reason;
 }
 

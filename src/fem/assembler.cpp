@@ -98,7 +98,19 @@ ElemVec Assembler::element_dofs(size_t e) const {
   return d;
 }
 
-void Assembler::for_each_link(Vec u, const std::function<void(const LinkState&)>& visit) {
+namespace {
+
+bool evaluate(const ModelLink& l, const Evaluation& how, const Vec3& eps, const HistoryStore& h, size_t e,
+              double* trial, Vec3& sigma, Mat3& D) {
+  return how.extrapolated
+             ? l.material->evaluate_extrapolated(eps, h.committed(e), h.previous(e), how.ratio, trial,
+                                                 l.element->link().info(), sigma, D)
+             : l.material->evaluate(eps, h.committed(e), trial, l.element->link().info(), how.tangent, sigma, D);
+}
+
+}  // namespace
+
+void Assembler::for_each_link(Vec u, const Evaluation& how, const std::function<void(const LinkState&)>& visit) {
   gather(u);
   Vec lf;
   LF_PETSC(VecGhostGetLocalForm(ghosted_, &lf));
@@ -108,8 +120,7 @@ void Assembler::for_each_link(Vec u, const std::function<void(const LinkState&)>
     const Vec3 eps = l.element->strain(element_dofs(e));
     Vec3 sigma;
     Mat3 D;
-    l.material->evaluate(eps, history_.committed(e), history_.trial(e), l.element->link().info(),
-                         TangentKind::Elastic, sigma, D);
+    evaluate(l, how, eps, history_, e, history_.trial(e), sigma, D);
     visit({&l, e, eps, sigma});
   }
   LF_PETSC(VecRestoreArrayRead(lf, &local_));
@@ -117,7 +128,7 @@ void Assembler::for_each_link(Vec u, const std::function<void(const LinkState&)>
   local_ = nullptr;
 }
 
-bool Assembler::assemble(Vec u, Vec f_int, Mat K, TangentKind kind, Coupling coupling) {
+bool Assembler::assemble(Vec u, Vec f_int, Mat K, const Evaluation& how, Coupling coupling) {
   gather(u);
   Vec lf;
   LF_PETSC(VecGhostGetLocalForm(ghosted_, &lf));
@@ -133,13 +144,7 @@ bool Assembler::assemble(Vec u, Vec f_int, Mat K, TangentKind kind, Coupling cou
     const Vec3 eps = l.element->strain(element_dofs(e));
     Vec3 sigma;
     Mat3 D;
-    const bool admissible =
-        extrapolating()
-            ? l.material->evaluate_extrapolated(eps, history_.committed(e), history_.previous(e), extrapolation_,
-                                                history_.trial(e), l.element->link().info(), sigma, D)
-            : l.material->evaluate(eps, history_.committed(e), history_.trial(e), l.element->link().info(), kind,
-                                   sigma, D);
-    if (!admissible) ok = 0;
+    if (!evaluate(l, how, eps, history_, e, history_.trial(e), sigma, D)) ok = 0;
     if (f_int) {
       const ElemVec f = l.element->force(sigma);
       LF_PETSC(VecSetValuesBlocked(f_int, nn, idx, f.data(), ADD_VALUES));

@@ -26,6 +26,18 @@ struct LinkState {
 /// dense row and column that would make AMG coarse grids dense.
 enum class Coupling { Full, ParticlesOnly };
 
+/// How the link materials are evaluated: implicitly (LinkMaterial::evaluate
+/// with this tangent), or by IMPL-EX (LinkMaterial::evaluate_extrapolated with
+/// this ratio of step sizes; the tangent is then the extrapolated one). Either
+/// way the trial history receives the implicit update.
+struct Evaluation {
+  TangentKind tangent = TangentKind::Consistent;
+  bool extrapolated = false;
+  double ratio = 0;
+  static Evaluation implicit(TangentKind t) { return {t, false, 0}; }
+  static Evaluation implex(double ratio) { return {TangentKind::Consistent, true, ratio}; }
+};
+
 class Assembler {
  public:
   Assembler(const Model& model, HistoryStore& history);
@@ -39,18 +51,17 @@ class Assembler {
   /// f_int(u) and/or K(u) (either may be null). Material evaluations read the
   /// committed history and write the trial one. Returns false if a material
   /// reported an inadmissible state (on any rank).
-  bool assemble(Vec u, Vec f_int, Mat K, TangentKind kind, Coupling coupling = Coupling::Full);
+  bool assemble(Vec u, Vec f_int, Mat K, const Evaluation& how, Coupling coupling = Coupling::Full);
+  bool assemble(Vec u, Vec f_int, Mat K, TangentKind kind, Coupling coupling = Coupling::Full) {
+    return assemble(u, f_int, K, Evaluation::implicit(kind), coupling);
+  }
 
-  /// IMPL-EX: from now on assemble() evaluates the materials' extrapolated
-  /// stress (LinkMaterial::evaluate_extrapolated, `kind` ignored) with this
-  /// ratio of step sizes; a negative ratio goes back to the implicit update.
-  /// for_each_link() always sees the implicit stress.
-  void set_extrapolation(double ratio) { extrapolation_ = ratio; }
-  bool extrapolating() const { return extrapolation_ >= 0; }
-  double extrapolation() const { return extrapolation_; }
-
-  /// Visit this rank's links at solution u (trial history is written as in assemble()).
-  void for_each_link(Vec u, const std::function<void(const LinkState&)>& visit);
+  /// Visit this rank's links at solution u with the stress of `how` (the
+  /// implicit one by default); trial history is written as in assemble().
+  void for_each_link(Vec u, const std::function<void(const LinkState&)>& visit) {
+    for_each_link(u, Evaluation::implicit(TangentKind::Elastic), visit);
+  }
+  void for_each_link(Vec u, const Evaluation& how, const std::function<void(const LinkState&)>& visit);
 
  private:
   void gather(Vec u);  // u → ghosted local copy
@@ -63,7 +74,6 @@ class Assembler {
   std::vector<std::array<Index, 3>> local_block_;  // per link: block of each node in the local form
   const PetscScalar* local_ = nullptr;
   PetscVec local_form_;
-  double extrapolation_ = -1;  // IMPL-EX ratio; < 0: implicit
 };
 
 }  // namespace linkfem
