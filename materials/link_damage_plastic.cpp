@@ -39,7 +39,7 @@ LinkDamagePlastic::LinkDamagePlastic(const Params& p) : p_(p) {
 }
 
 std::vector<std::string> LinkDamagePlastic::history_names() const {
-  return {"kappa", "omega", "eps_sp1", "eps_sp2"};
+  return {"kappa", "omega", "eps_sp1", "eps_sp2", "dissipated"};
 }
 
 Mat3 LinkDamagePlastic::elastic_stiffness() const { return Vec3(p_.kn, p_.ks, p_.ks).asDiagonal(); }
@@ -47,6 +47,12 @@ Mat3 LinkDamagePlastic::elastic_stiffness() const { return Vec3(p_.kn, p_.ks, p_
 double LinkDamagePlastic::omega_of(double kappa) const {
   if (kappa <= p_.eps0) return 0.0;
   return 1.0 - (p_.eps0 / kappa) * std::exp(-(kappa - p_.eps0) / p_.epsf);
+}
+
+double LinkDamagePlastic::damage_dissipation(double kappa) const {
+  if (kappa <= p_.eps0) return 0.0;
+  const double decay = std::exp(-(kappa - p_.eps0) / p_.epsf);
+  return p_.kn * p_.eps0 * (0.5 * p_.eps0 + p_.epsf * (1 - decay) - 0.5 * kappa * decay);
 }
 
 bool LinkDamagePlastic::reject(const double* committed, double* trial, Vec3& sigma, Mat3& tangent) const {
@@ -109,6 +115,9 @@ bool LinkDamagePlastic::evaluate(const Vec3& eps, const double* committed, doubl
   trial[kOmega] = omega;
   trial[kEpsSp1] = esp[0];
   trial[kEpsSp2] = esp[1];
+  // Slip on the cap dissipates c |Δε_Sp| (σ_S = c n is parallel to the flow).
+  trial[kDissipated] = committed[kDissipated] + damage_dissipation(kappa) - damage_dissipation(kappa_c) +
+                       (plastic ? c * (s_tr_norm - c) / ks : 0.0);
 
   switch (kind) {
     case TangentKind::Elastic:

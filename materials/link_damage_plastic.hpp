@@ -21,7 +21,7 @@ class LinkDamagePlastic : public LinkMaterial {
   };
 
   /// History slots, in storage order (history_names()).
-  enum Slot { kKappa = 0, kOmega = 1, kEpsSp1 = 2, kEpsSp2 = 3, kSlots = 4 };
+  enum Slot { kKappa = 0, kOmega = 1, kEpsSp1 = 2, kEpsSp2 = 3, kDissipated = 4, kSlots = 5 };
 
   explicit LinkDamagePlastic(const ParamValues& p);
   /// Throws std::invalid_argument for constants outside the ranges above.
@@ -29,7 +29,9 @@ class LinkDamagePlastic : public LinkMaterial {
   static ParamSpec params();
 
   /// "kappa" (largest tensile ε_N reached, 0 initially), "omega" (damage of
-  /// that κ), "eps_sp1", "eps_sp2" (plastic shear strain, local frame).
+  /// that κ), "eps_sp1", "eps_sp2" (plastic shear strain, local frame),
+  /// "dissipated" (energy dissipated per link volume: damage_dissipation(κ)
+  /// plus the slip work Σ c |Δε_Sp|).
   std::vector<std::string> history_names() const override;
 
   /// σ = (σ_N, σ_S1, σ_S2) for the local strain ε, from the committed history
@@ -41,6 +43,12 @@ class LinkDamagePlastic : public LinkMaterial {
   Mat3 elastic_stiffness() const override;
 
   double damage(const double* h) const override { return h[kOmega]; }
+  double dissipation(const double* h) const override { return h[kDissipated]; }
+  /// Energy per link volume dissipated by damage up to κ: ∫ ½ k_N κ² dω over
+  /// (34), = ½ k_N ε_0² + k_N ε_0 ε_f (1 − e^{−x}) − ½ k_N ε_0 κ e^{−x} with
+  /// x = (κ − ε_0)/ε_f (the area under the softening curve less the energy
+  /// still stored at κ); 0 for κ ≤ ε_0, k_N ε_0 (ε_0/2 + ε_f) for κ → ∞.
+  double damage_dissipation(double kappa) const;
   Vec3 inelastic_strain(const double* h) const override { return Vec3(0.0, h[kEpsSp1], h[kEpsSp2]); }
 
   /// IMPL-EX: the damage of the extrapolated κ̃ on the secant (1 − ω(κ̃) H(ε_N)) k_N

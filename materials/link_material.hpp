@@ -64,6 +64,11 @@ class LinkMaterial {
   virtual Vec3 inelastic_strain(const double* history) const { return Vec3::Zero(); }
   virtual bool broken(const double* history) const { return damage(history) > kBrokenDamage; }
   static constexpr double kBrokenDamage = 0.99;
+  /// Energy the link has dissipated per unit link volume (A·L) since the
+  /// virgin state, in the units of k_N: the fracture energy the analyses sum
+  /// up. Materials without history dissipate nothing; others that do not
+  /// say return NaN ("not known"), never a guess.
+  virtual double dissipation(const double* history) const;
 
   /// Elastic stiffness D = diag(k_N, k_S, k_S) (12)–(13), or its analogue.
   virtual Mat3 elastic_stiffness() const = 0;

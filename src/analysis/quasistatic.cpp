@@ -419,7 +419,7 @@ StepResult QuasiStaticSolver::evaluate_state(Vec u) {
   r.E = control_values(u);
   r.S = control_values(fint_) / model_.volume;
   r.S_frame = frame_.R.transpose() * r.S;
-  double acc[3] = {0, 0, 0};  // stored energy, damaged, broken
+  double acc[4] = {0, 0, 0, 0};  // stored energy, damaged, broken, dissipated by the links
   assembler_->for_each_link(u, [&](const LinkState& ls) {
     const auto& pl = ls.link->element->link();
     const LinkMaterial& m = *ls.link->material;
@@ -428,8 +428,10 @@ StepResult QuasiStaticSolver::evaluate_state(Vec u) {
     acc[0] += 0.5 * pl.area() * pl.length() * ls.stress.dot(elastic);
     if (m.damage(h) > 0) acc[1] += 1;
     if (m.broken(h)) acc[2] += 1;
+    acc[3] += pl.area() * pl.length() * m.dissipation(h);
   });
-  MPI_Allreduce(MPI_IN_PLACE, acc, 3, MPI_DOUBLE, MPI_SUM, model_.comm);
+  MPI_Allreduce(MPI_IN_PLACE, acc, 4, MPI_DOUBLE, MPI_SUM, model_.comm);
+  r.w_links = acc[3] / model_.volume;
   r.w_stored = acc[0] / model_.volume;
   r.n_damaged = long(acc[1]);
   r.n_broken = long(acc[2]);
@@ -798,6 +800,7 @@ QuasiStaticOutcome QuasiStaticSolver::run(const std::vector<LoadSegment>& segmen
       r.snes_its = int(its);
       r.ksp_its = int(lits);
       r.cuts = cuts;
+      r.corrections = relaxations;
       r.reason = SNESConvergedReasons[reason];
       before_last = last;
       last = r;

@@ -71,12 +71,14 @@ enum class Integration { Implicit, Implex };
 struct QuasiStaticSettings {
   TangentKind tangent = TangentKind::Consistent;
   Integration integration = Integration::Implicit;
-  /// IMPL-EX step control: the extrapolation error of a step is the difference
-  /// of the driven frame stress of the implicit stresses at its solution from
-  /// the equilibrium one, over the peak so far. A step above this is cut (down
-  /// to min_step, which is then accepted as it is); one below half of it
-  /// counts as easy for the growth of the step.
-  double implex_tolerance = 0.01;
+  std::string integration_reason;  ///< why this integration (the summary says it)
+  /// IMPL-EX error control: the error of a step is the difference of the
+  /// Love–Weber stress of the implicit update at its solution from that of the
+  /// extrapolated stresses, over the peak (extrapolation_error()). A step above
+  /// it is corrected at its load (relax()), a few times, else cut; at min_step
+  /// the corrections go on until it is within. A step needing at most one
+  /// correction counts as easy for the growth of the step.
+  double implex_tolerance = 1e-3;
   StepControl control;
   /// Stop a loading segment once |S_load| < stop_ratio · its peak (0: run to the target).
   double stop_ratio = 0;

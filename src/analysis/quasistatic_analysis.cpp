@@ -34,17 +34,19 @@ namespace {
 ParamSpec params() {
   ParamSpec s;
   s.word("tangent", {"consistent", "secant", "elastic"}, "Jacobian of the Newton iterations").text("consistent");
-  s.word("integration", {"implicit", "implex"},
-         "implicit: each link's history follows its strain in the step (Newton on the tangent); implex: the "
-         "stress from the history extrapolated from the last two steps (IMPL-EX), a linear system per step with a "
-         "positive definite tangent past the peak, its error bounded by implex_tolerance")
-      .text("implicit");
+  s.word("integration", {"auto", "implicit", "implex"},
+         "auto: implex when every material has an IMPL-EX update, implicit otherwise; implicit: each link's "
+         "history follows its strain in the step (Newton on the tangent); implex: the stress from the history "
+         "extrapolated from the last two steps (IMPL-EX), a linear system per step with a positive definite "
+         "tangent, corrected at the step's load until its error is within implex_tolerance")
+      .text("auto");
   s.real("implex_tolerance",
-         "integration implex: a step whose driven stress from the implicit stresses differs from the equilibrium "
-         "one by more than this fraction of the peak is cut (down to min_step)")
+         "integration implex: the largest accepted difference of the Love-Weber stress of the implicit update "
+         "from that of the extrapolated stresses, as a fraction of the peak (over it a step is corrected at its "
+         "load, or cut)")
       .positive()
       .max(1.0)
-      .value(0.01);
+      .value(1e-3);
   s.real("min_step", "smallest step as a fraction of the nominal increment; below it the run gives up")
       .positive()
       .max(1.0)
@@ -209,6 +211,8 @@ class QuasiStaticRunner : public AnalysisRunner {
     report.line("quasistatic: " + std::to_string(ctx.model.stats.n_particles) + " particles, " +
                 std::to_string(ctx.model.stats.n_links) + " links, " + std::to_string(segments_.size()) +
                 " load segment(s), " + solver.solver_description());
+    report.line(std::string("integration: ") + (settings_.integration == Integration::Implex ? "implex" : "implicit") +
+                " (" + settings_.integration_reason + ")");
     if (resume_step > 0)
       report.line("restart: continuing after step " + std::to_string(resume_step) + " of " + restart + restart_rows);
     long last_vtk = -1;
@@ -259,8 +263,9 @@ class QuasiStaticRunner : public AnalysisRunner {
     const bool picture =
         crack_picture_ && ctx.root && last.n_broken > 0 && !signal_ && draw_crack_picture(h5.path(), crack);
     if (ctx.root) {
-      std::printf("peak: S_load = %.6e at E_load = %.6e (step %ld); end: w_ext = %.6e, dissipated = %.6e\n",
-                  peak.S_load, peak.E_load, peak.step, last.w_ext, last.dissipated);
+      std::printf("peak: S_load = %.6e at E_load = %.6e (step %ld); end: w_ext = %.6e, dissipated = %.6e "
+                  "(w_ext - w_stored), of which the links' own damage and slip work (the fracture energy) %.6e\n",
+                  peak.S_load, peak.E_load, peak.step, last.w_ext, last.dissipated, last.w_links);
       if (peak.step == 1 && last.step > 1) {
         // The curve fell after its first step: the peak lies somewhere in (0, E_load of step 1].
         char w[400];
@@ -271,14 +276,15 @@ class QuasiStaticRunner : public AnalysisRunner {
         std::printf("warning: %s\n", w);
         warn(w);
       }
-      const SolverWork& w = solver.work();
-      const double its = double(std::max(1L, w.newton_its));
-      std::printf("solver work: %ld Newton iterations, %.1f Krylov iterations and %.3f preconditioner set-ups per "
-                  "Newton iteration, %ld IMPL-EX relaxations; %.1f s in the solver: %.0f %% assembly, %.0f %% "
-                  "preconditioner set-up, %.0f %% Krylov\n",
-                  w.newton_its, double(w.krylov_its) / its, double(w.pc_setups) / its, w.relaxations, w.total_s,
-                  100 * w.assembly_s / std::max(w.total_s, 1e-300), 100 * w.pc_setup_s / std::max(w.total_s, 1e-300),
-                  100 * (w.total_s - w.assembly_s - w.pc_setup_s) / std::max(w.total_s, 1e-300));
+      const SolverWork& work = solver.work();
+      const double its = double(std::max(1L, work.newton_its));
+      std::printf("solver work: %ld Newton iterations, %ld Krylov iterations (%.1f per Newton iteration), %ld "
+                  "preconditioner set-ups (%.3f per Newton iteration), %ld IMPL-EX corrections; %.1f s in the "
+                  "solver: %.0f %% assembly, %.0f %% preconditioner set-up, %.0f %% Krylov and the rest\n",
+                  work.newton_its, work.krylov_its, double(work.krylov_its) / its, work.pc_setups, double(work.pc_setups) / its,
+                  work.relaxations, work.total_s, 100 * work.assembly_s / std::max(work.total_s, 1e-300),
+                  100 * work.pc_setup_s / std::max(work.total_s, 1e-300),
+                  100 * (work.total_s - work.assembly_s - work.pc_setup_s) / std::max(work.total_s, 1e-300));
       if (outcome == QuasiStaticOutcome::Stopped) std::printf("stopped: %s\n", message.c_str());
       if (outcome == QuasiStaticOutcome::Separated) std::printf("%s\n", message.c_str());
       if (picture) std::printf("crack picture: %s (%ld broken links)\n", crack.c_str(), last.n_broken);
@@ -307,13 +313,18 @@ std::unique_ptr<AnalysisRunner> prepare(const ModelInput& in) {
   QuasiStaticSettings s;
   const std::string& t = p.string("tangent");
   s.tangent = t == "secant" ? TangentKind::Secant : t == "elastic" ? TangentKind::Elastic : TangentKind::Consistent;
-  s.integration = p.string("integration") == "implex" ? Integration::Implex : Integration::Implicit;
-  if (s.integration == Integration::Implex)
-    for (const auto& [id, m] : in.materials)
-      if (!m.material->supports_extrapolation())
-        throw InputError(m.loc, "material " + std::to_string(id) + " (" + m.type +
-                                    ") has no IMPL-EX stress update (LinkMaterial::evaluate_extrapolated), which "
-                                    "'integration implex' needs; use 'integration implicit'");
+  const std::string& integration = p.string("integration");
+  s.integration = integration == "implicit" ? Integration::Implicit : Integration::Implex;
+  s.integration_reason = integration == "auto" ? "auto: every material has an IMPL-EX update" : "as asked";
+  for (const auto& [id, m] : in.materials) {
+    if (m.material->supports_extrapolation() || s.integration == Integration::Implicit) continue;
+    const std::string which = "material " + std::to_string(id) + " (" + m.type + ")";
+    if (integration == "implex")
+      throw InputError(m.loc, which + " has no IMPL-EX stress update (LinkMaterial::evaluate_extrapolated), which "
+                                      "'integration implex' needs; use 'integration implicit'");
+    s.integration = Integration::Implicit;
+    s.integration_reason = "auto: " + which + " has no IMPL-EX update";
+  }
   s.implex_tolerance = p.real("implex_tolerance");
   s.control.min_factor = p.real("min_step");
   s.control.max_factor = double(p.integer("max_step"));

@@ -30,6 +30,8 @@ const StepField kFields[] = {
     {"w_ext", 1, K::Real, 12, "external work per volume, trapezoidal sum of S·dE", LF_SCALAR(w_ext, double)},
     {"w_stored", 1, K::Real, 12, "recoverable energy per volume", LF_SCALAR(w_stored, double)},
     {"dissipated", 1, K::Real, 12, "w_ext − w_stored", LF_SCALAR(dissipated, double)},
+    {"w_links", 1, K::Real, 12, "the links' own damage and slip work per volume (the fracture energy)",
+     LF_SCALAR(w_links, double)},
     {"n_damaged", 1, K::Integer, 0, "links with ω > 0", LF_SCALAR(n_damaged, long)},
     {"n_broken", 1, K::Integer, 0, "broken links (LinkMaterial::broken)", LF_SCALAR(n_broken, long)},
     {"snes_its", 1, K::Integer, 0, "Newton iterations of the step (all attempts)", LF_SCALAR(snes_its, int)},
@@ -41,6 +43,8 @@ const StepField kFields[] = {
     {"implex_error", 1, K::Real, 6, "IMPL-EX extrapolation error over the peak (0 implicitly)",
      LF_SCALAR(implex_error, double)},
     {"S_frame", 6, K::Real, 12, "macroscopic stress in the load frame, Rᵀ S", LF_VOIGT(S_frame)},
+    {"corrections", 1, K::Integer, 0, "IMPL-EX re-solves at the step's load (error control)",
+     LF_SCALAR(corrections, int)},
 };
 
 #undef LF_SCALAR

@@ -22,6 +22,10 @@ struct StepResult {
   double w_ext = 0;      ///< ∫ S·dE (trapezoidal in the steps)
   double w_stored = 0;   ///< recoverable energy Σ ½ A L (σ_N ε_N + σ_S·(ε_S − ε_Sp)) / V
   double dissipated = 0; ///< w_ext − w_stored
+  /// The links' own dissipation Σ A L D / V (LinkMaterial::dissipation): the
+  /// fracture energy. Less than `dissipated` by the energy a strain-driven step
+  /// releases when it jumps past a snap-back; NaN if a material does not say.
+  double w_links = 0;
   long n_damaged = 0;    ///< links with ω > 0
   long n_broken = 0;     ///< links the material calls broken (LinkMaterial::broken)
   int snes_its = 0, ksp_its = 0;
@@ -31,6 +35,7 @@ struct StepResult {
   bool dissipation_control = false;  ///< this step was controlled by its dissipation
   /// IMPL-EX: the extrapolation error of this step (see implex_tolerance); 0 implicitly.
   double implex_error = 0;
+  int corrections = 0;   ///< IMPL-EX: re-solves at the step's load to bring its error within the tolerance
 };
 
 /// One serialised field of StepResult: `components` numbers (1, or 6 in Voigt

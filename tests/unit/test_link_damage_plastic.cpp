@@ -34,9 +34,9 @@ double sigma_n_monotonic(const P& p, double e) {
 
 TEST(LinkDamagePlastic, HistoryNamesAndInitialState) {
   LinkDamagePlastic m(kBase);
-  EXPECT_EQ(m.history_names(), (std::vector<std::string>{"kappa", "omega", "eps_sp1", "eps_sp2"}));
+  EXPECT_EQ(m.history_names(), (std::vector<std::string>{"kappa", "omega", "eps_sp1", "eps_sp2", "dissipated"}));
   MaterialPoint mp(m);
-  EXPECT_EQ(mp.committed(), (std::vector<double>{0, 0, 0, 0}));
+  EXPECT_EQ(mp.committed(), (std::vector<double>{0, 0, 0, 0, 0}));
   EXPECT_TRUE(m.elastic_stiffness().isApprox(Vec3(1e3, 4e2, 4e2).asDiagonal().toDenseMatrix()));
   EXPECT_FALSE(m.is_linear());
 }
@@ -103,6 +103,51 @@ TEST(LinkDamagePlastic, FractureEnergyOfMonotonicTension) {
   }
   const double ref = kBase.kn * kBase.eps0 * (0.5 * kBase.eps0 + kBase.epsf);
   EXPECT_NEAR(work, ref, 1e-6 * ref);
+}
+
+TEST(LinkDamagePlastic, DissipationEqualsWorkLessStoredEnergy) {
+  // Tension to 3 ε_f past the peak, unloading to half of it, reloading to
+  // 6 ε_f: at every step the dissipation history equals the trapezoidal work
+  // ∫ σ_N dε_N (fine steps) less the energy stored, ½ σ_N ε_N.
+  LinkDamagePlastic m(kBase);
+  MaterialPoint mp(m);
+  const double e1 = kBase.eps0 + 3 * kBase.epsf, e2 = kBase.eps0 + 6 * kBase.epsf;
+  std::vector<double> path;
+  const int n = 100000;
+  for (int i = 1; i <= n; ++i) path.push_back(e1 * i / n);
+  for (int i = 1; i <= n / 2; ++i) path.push_back(e1 - 0.5 * e1 * i / (n / 2));
+  for (int i = 1; i <= n; ++i) path.push_back(0.5 * e1 + (e2 - 0.5 * e1) * i / n);
+  double work = 0, e_prev = 0, s_prev = 0;
+  for (size_t k = 0; k < path.size(); ++k) {
+    const double e = path[k];
+    const double s = mp.step(Vec3(e, 0, 0))[0];
+    work += 0.5 * (s + s_prev) * (e - e_prev);
+    e_prev = e, s_prev = s;
+    if (k % 5000 == 4999) {
+      const double ref = work - 0.5 * s * e;
+      ASSERT_NEAR(m.dissipation(mp.committed().data()), ref, 1e-6 * kBase.kn * kBase.eps0 * kBase.epsf) << k;
+    }
+  }
+  // Far past the peak: all of k_N ε_0 (ε_0/2 + ε_f).
+  EXPECT_NEAR(m.damage_dissipation(kBase.eps0 + 60 * kBase.epsf), kBase.kn * kBase.eps0 * (0.5 * kBase.eps0 + kBase.epsf),
+              1e-12 * kBase.kn * kBase.eps0 * kBase.epsf);
+  EXPECT_EQ(m.damage_dissipation(0.5 * kBase.eps0), 0.0);
+}
+
+TEST(LinkDamagePlastic, SlipDissipatesCohesionTimesSlip) {
+  // Shear along S1 in many small steps, then back: the slip work is c₀ times
+  // the total plastic slip (no damage, so c = c₀), by hand.
+  LinkDamagePlastic m(kBase);
+  MaterialPoint mp(m);
+  const double ey = kBase.c0 / kBase.ks;  // first yield
+  const double emax = 4 * ey;
+  for (int i = 1; i <= 1000; ++i) mp.step(Vec3(0, emax * i / 1000, 0));
+  const double slip1 = emax - ey;
+  EXPECT_NEAR(mp.committed()[2], slip1, 1e-15);
+  EXPECT_NEAR(m.dissipation(mp.committed().data()), kBase.c0 * slip1, 1e-12 * kBase.c0 * slip1);
+  for (int i = 1; i <= 1000; ++i) mp.step(Vec3(0, emax - 2 * emax * i / 1000, 0));  // to −emax
+  const double slip2 = 2 * emax - 2 * ey;  // reverse yield after 2 c₀/k_S of elastic unloading
+  EXPECT_NEAR(m.dissipation(mp.committed().data()), kBase.c0 * (slip1 + slip2), 1e-9 * kBase.c0 * slip1);
 }
 
 TEST(LinkDamagePlastic, UnloadingGoesToOriginAlongDamagedSecant) {

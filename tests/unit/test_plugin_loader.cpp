@@ -121,7 +121,7 @@ TEST(PluginLoader, BuiltInsAndPluginsShareOneRegistrationPath) {
   // ...and the deck reads a plug-in's material through the same registry lookup.
   load_plugin(plugin("mohr_coulomb"), kWhere);
   const auto m = material(std::string(kMc) + "0.5");
-  EXPECT_EQ(m->history_names(), (std::vector<std::string>{"kappa", "omega", "eps_sp1", "eps_sp2"}));
+  EXPECT_EQ(m->history_names(), (std::vector<std::string>{"kappa", "omega", "eps_sp1", "eps_sp2", "dissipated"}));
 }
 
 TEST(PluginLoader, ExampleEqualsTheCompiledInLawWithoutFriction) {

@@ -46,7 +46,9 @@ class MohrCoulombDamage : public linkfem::LinkMaterial {
 
   /// Stored per link by LinkFEM (committed and trial), written to output and
   /// restart files under these names.
-  std::vector<std::string> history_names() const override { return {"kappa", "omega", "eps_sp1", "eps_sp2"}; }
+  std::vector<std::string> history_names() const override {
+    return {"kappa", "omega", "eps_sp1", "eps_sp2", "dissipated"};
+  }
 
   Mat3 elastic_stiffness() const override { return Vec3(kn_, ks_, ks_).asDiagonal(); }
 
@@ -54,11 +56,21 @@ class MohrCoulombDamage : public linkfem::LinkMaterial {
   /// dissipation control, the separated end; the recoverable energy).
   double damage(const double* h) const override { return h[1]; }
   Vec3 inelastic_strain(const double* h) const override { return Vec3(0.0, h[2], h[3]); }
+  /// Energy dissipated per link volume (damage and slip), the fracture energy LinkFEM sums.
+  double dissipation(const double* h) const override { return h[4]; }
+
+  /// ∫ ½ k_N κ² dω of the exponential law up to κ (the area under the
+  /// softening curve less the energy still stored at κ).
+  double damage_dissipation(double kappa) const {
+    if (kappa <= eps0_) return 0.0;
+    const double decay = std::exp(-(kappa - eps0_) / epsf_);
+    return kn_ * eps0_ * (0.5 * eps0_ + epsf_ * (1 - decay) - 0.5 * kappa * decay);
+  }
 
   bool evaluate(const Vec3& eps, const double* committed, double* trial, const linkfem::LinkInfo&,
                 linkfem::TangentKind kind, Vec3& sigma, Mat3& tangent) const override {
     auto reject = [&] {  // inadmissible: LinkFEM cuts the step
-      for (int i = 0; i < 4; ++i) trial[i] = committed[i];
+      for (int i = 0; i < 5; ++i) trial[i] = committed[i];
       sigma.setZero();
       tangent = elastic_stiffness();
       return false;
@@ -100,6 +112,8 @@ class MohrCoulombDamage : public linkfem::LinkMaterial {
     trial[1] = omega;
     trial[2] = sp[0];
     trial[3] = sp[1];
+    trial[4] = committed[4] + damage_dissipation(kappa) - damage_dissipation(committed[0]) +
+               (yielding ? c * (t - c) / ks_ : 0.0);
 
     if (kind == linkfem::TangentKind::Elastic) {
       tangent = elastic_stiffness();

@@ -13,13 +13,14 @@ the AMG solver and checks
     Newton step solves it: more means a predictor or Jacobian fault), with the
     GMRES iterations per step against a recorded baseline (+20 %),
   - that IMPL-EX (integration implex) takes the same cell through the peak and
-    the stress drop in 40 steps with Newton and GMRES iterations in all against
-    a recorded baseline (+20 %).
+    the stress drop in 40 steps with Newton and CG iterations and
+    preconditioner set-ups in all against a recorded baseline (+20 %).
 usage: check_counts.py LINKFEM PACKING OUTDIR
 """
 import csv
 import itertools
 import json
+import re
 import os
 import shutil
 import subprocess
@@ -41,9 +42,11 @@ BASELINE = {"direct": 2, "gamg": 13}
 # Newton iterations and 81-170 GMRES iterations per step.
 QS_BASELINE = 34
 QS_ELASTIC_STEPS = 4  # the first link reaches eps0 = 1e-4 after step 5 at 2e-5 per step
-# IMPL-EX, the first 40 steps (peak at step 11, down to 3 % of it), measured: 68
-# Newton and 2 550 GMRES iterations (one step cut on its extrapolation error).
-IMPLEX_STEPS, IMPLEX_BASELINE = 40, {"snes_its": 68, "ksp_its": 2550}
+# IMPL-EX, the first 40 steps (through the peak at step 11 to under half of
+# it), measured: 131 Newton iterations (with the corrections at the steps'
+# loads that implex_tolerance 1e-3 asks for), 6 370 CG iterations and the
+# preconditioner set-ups printed in the summary (kept across steps).
+IMPLEX_STEPS, IMPLEX_BASELINE = 40, {"snes_its": 131, "ksp_its": 6370, "pc_setups": 1}
 
 
 
@@ -134,11 +137,14 @@ for r in steps:
 # IMPL-EX through the peak: the work in all, and that the peak was passed.
 ideck = os.path.join(out, "implex.in")
 tension_deck(ideck, "implex", "implex")
-subprocess.run([exe, ideck, "-linkfem_stop_after_step", str(IMPLEX_STEPS)], check=True, stdout=subprocess.DEVNULL)
+text = subprocess.run([exe, ideck, "-linkfem_stop_after_step", str(IMPLEX_STEPS)], check=True,
+                      stdout=subprocess.PIPE, text=True).stdout
 with open(os.path.join(out, "implex", "steps.csv")) as f:
     steps = list(csv.DictReader(f))
 s_load = [float(r["S_load"]) for r in steps]
-work = {k: sum(int(r[k]) for r in steps) for k in IMPLEX_BASELINE}
+work = {k: sum(int(r[k]) for r in steps) for k in IMPLEX_BASELINE if k != "pc_setups"}
+setups = re.search(r"(\d+) preconditioner set-ups", text)
+work["pc_setups"] = int(setups.group(1)) if setups else 10**9
 print(f"implex: {len(steps)} steps, end {s_load[-1] / max(s_load):.3f} of the peak, " +
       ", ".join(f"{k} {work[k]} (limit {limit(b)})" for k, b in IMPLEX_BASELINE.items()))
 if len(steps) != IMPLEX_STEPS or s_load[-1] > 0.5 * max(s_load):

@@ -23,7 +23,7 @@ shutil.rmtree(out, ignore_errors=True)  # a fresh folder: linkfem refuses one ho
 
 def case(name, extra, loads):
     deck = os.path.join(out, name + ".in")
-    write_deck(deck, f"""Analysis quasistatic control strain vtk_every -1 {extra}
+    write_deck(deck, f"""Analysis quasistatic integration implicit control strain vtk_every -1 {extra}
 Packing file "{os.path.join(data, 'yade_N100_s1.txt')}"
 Links ratio 1.05 material 1
 Material 1 LinkDamagePlastic kn 1 ks 0.25 eps0 1e-4 epsf 5e-4 c0 1

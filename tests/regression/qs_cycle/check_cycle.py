@@ -19,7 +19,7 @@ from qs_tools import check, read_steps, run, write_deck  # noqa: E402
 exe, data, out = sys.argv[1:4]
 shutil.rmtree(out, ignore_errors=True)  # a fresh folder: linkfem refuses one holding a run
 deck = os.path.join(out, "cycle.in")
-write_deck(deck, f"""Analysis quasistatic control strain vtk_every -1
+write_deck(deck, f"""Analysis quasistatic integration implicit control strain vtk_every -1
 Packing file "{os.path.join(data, 'yade_N100_s1.txt')}"
 Links ratio 1.05 material 1
 Material 1 LinkDamagePlastic kn 1 ks 0.25 eps0 1e-4 epsf 5e-4 c0 1e-2

@@ -19,7 +19,7 @@ exe, data, out = sys.argv[1:4]
 shutil.rmtree(out, ignore_errors=True)  # a fresh folder: linkfem refuses one holding a run
 mpiexec = sys.argv[4:]
 deck = os.path.join(out, "mpi.in")
-write_deck(deck, f"""Analysis quasistatic stop_ratio 0.7 vtk_every -1
+write_deck(deck, f"""Analysis quasistatic integration implicit stop_ratio 0.7 vtk_every -1
 Packing file "{os.path.join(data, 'yade_N100_s1.txt')}"
 Links ratio 1.05 material 1
 Material 1 LinkDamagePlastic kn 1 ks 0.25 eps0 1e-4 epsf 5e-4 c0 2e-4
@@ -41,7 +41,7 @@ for ranks in (2, 3, 4):
     ok &= check(f"{ranks} ranks: same curve", de <= 1e-6 and ds <= 1e-6, f"max dE/E_max = {de:.1e}, dS/peak = {ds:.1e}")
 
 deck = os.path.join(out, "split.in")
-write_deck(deck, f"""Analysis quasistatic vtk_every 0 checkpoint_every 0
+write_deck(deck, f"""Analysis quasistatic integration implicit vtk_every 0 checkpoint_every 0
 Packing file "{os.path.join(data, 'yade_N400_s1.txt')}"
 Links ratio 1.05 material 1
 Material 1 LinkDamagePlastic kn 1.0 ks 0.25 eps0 1e-4 epsf 5e-4 c0 2e-4

@@ -31,7 +31,7 @@ shutil.rmtree(out, ignore_errors=True)  # a fresh folder: linkfem refuses one ho
 packing = os.path.join(data, "yade_N100_s1.txt")
 KN, KS, EPS0, EPSF, C0 = 1.0, 0.25, 1e-4, 5e-4, 2e-4
 deck = os.path.join(out, "brittle.in")
-write_deck(deck, f"""Analysis quasistatic stop_ratio 0.01 vtk_every 0 checkpoint_every 0
+write_deck(deck, f"""Analysis quasistatic integration implicit stop_ratio 0.01 vtk_every 0 checkpoint_every 0
 Packing file "{packing}"
 Links ratio 1.05 material 1
 Material 1 LinkDamagePlastic kn {KN} ks {KS} eps0 {EPS0} epsf {EPSF} c0 {C0}

@@ -27,7 +27,7 @@ shutil.rmtree(out, ignore_errors=True)  # a fresh folder: linkfem refuses one ho
 
 def case(name, extra_deck, options, steps, expect_rc=0):
     deck = os.path.join(out, name + ".in")
-    write_deck(deck, f"""Analysis quasistatic vtk_every 0 checkpoint_every 0 {extra_deck}
+    write_deck(deck, f"""Analysis quasistatic integration implicit vtk_every 0 checkpoint_every 0 {extra_deck}
 Packing file "{os.path.join(data, 'yade_N400_s1.txt')}"
 Links ratio 1.05 material 1
 Material 1 LinkDamagePlastic kn 1.0 ks 0.25 eps0 1e-4 epsf 5e-4 c0 2e-4

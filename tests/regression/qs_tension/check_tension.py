@@ -25,7 +25,7 @@ shutil.rmtree(out, ignore_errors=True)  # a fresh folder: linkfem refuses one ho
 packing = os.path.join(data, "yade_N100_s1.txt")
 KN, KS, EPS0, EPSF, C0 = 1.0, 0.25, 1e-4, 5e-4, 1e-2
 deck = os.path.join(out, "tension.in")
-write_deck(deck, f"""Analysis quasistatic stop_ratio 0.3
+write_deck(deck, f"""Analysis quasistatic integration implicit stop_ratio 0.3
 Packing file "{packing}"
 Links ratio 1.05 material 1
 Material 1 LinkDamagePlastic kn {KN} ks {KS} eps0 {EPS0} epsf {EPSF} c0 {C0}
