@@ -171,7 +171,10 @@ class QuasiStaticSolver {
   /// below free_tolerance_: a step is never committed with them unconverged.
   static PetscErrorCode converged(SNES, PetscInt it, PetscReal xnorm, PetscReal snorm, PetscReal fnorm,
                                   SNESConvergedReason* reason, void* ctx);
-  double free_stress_residual(Vec F) const;  // max |F| over the free control rows, on all ranks
+  double free_stress_residual(Vec F) const;
+  /// Rebuild P from J (stabilised) and set up the preconditioner, unless the
+  /// one in use still serves (quasistatic_preconditioner.cpp).
+  void refresh_preconditioner(Mat J, Mat P);  // max |F| over the free control rows, on all ranks
   /// How the residual and Jacobian evaluate the materials in this attempt.
   Evaluation evaluation() const {
     return implex_ ? Evaluation::implex(implex_ratio_) : Evaluation::implicit(jacobian_kind_);

@@ -4,6 +4,9 @@
 // beyond (GAMG on the particles, LU on the six frame strains); and the direct
 // solver that a step falls back to when GAMG leaves GMRES short
 // (fallback_direct()).
+#include <mpi.h>
+
+#include <algorithm>
 #include <vector>
 
 #include "analysis/quasistatic.hpp"
@@ -74,6 +77,31 @@ void QuasiStaticSolver::use_split_preconditioner(PC pc) {
   default_gamg_coarsening(p + "fieldsplit_particles_");
   default_gamg_eigen_estimate(p + "fieldsplit_particles_");
   default_option(p + "fieldsplit_frame_", "pc_type", "redundant");
+}
+
+void QuasiStaticSolver::refresh_preconditioner(Mat J, Mat P) {
+  // The preconditioner is kept across Newton iterations and steps while it
+  // serves: P_ is left untouched (PETSc then skips the set-up) until a linear
+  // solve fails or takes more than twice the iterations of the first solve
+  // after the last set-up (at least kLagIterations).
+  KSP ksp;
+  LF_PETSC(SNESGetKSP(snes_, &ksp));
+  PetscInt last = 0;
+  KSPConvergedReason kr_reason = KSP_CONVERGED_ITERATING;
+  LF_PETSC(KSPGetIterationNumber(ksp, &last));
+  LF_PETSC(KSPGetConvergedReason(ksp, &kr_reason));
+  if (rebuild_its_ < 0) rebuild_its_ = std::max<PetscInt>(kLagIterations, 2 * last);  // first solve after a set-up
+  else if (kr_reason < 0 || last > rebuild_its_) rebuild_pc_ = true;
+  if (!rebuild_pc_) return;
+  const double t1 = MPI_Wtime();
+  LF_PETSC(MatCopy(J, P, SAME_NONZERO_PATTERN));
+  LF_PETSC(MatDiagonalSet(P, shift_, ADD_VALUES));
+  LF_PETSC(KSPSetOperators(ksp, J, P));
+  LF_PETSC(KSPSetUp(ksp));
+  work_stats_.pc_setup_s += MPI_Wtime() - t1;
+  ++work_stats_.pc_setups;
+  rebuild_pc_ = false;
+  rebuild_its_ = -1;
 }
 
 bool QuasiStaticSolver::fallback_direct(SNESConvergedReason reason, PetscInt its, long step) {
