@@ -15,6 +15,7 @@
      the stop ratio) or at the target strain.
 usage: check_default_path.py LINKFEM DATA_DIR OUT_DIR"""
 import os
+import shutil
 import sys
 
 import numpy as np
@@ -23,6 +24,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "qs_common"))
 from qs_tools import check, read_steps, run, write_deck  # noqa: E402
 
 exe, data, out = (os.path.abspath(a) for a in sys.argv[1:4])
+shutil.rmtree(out, ignore_errors=True)  # a fresh folder: linkfem refuses one holding a run
 os.makedirs(out, exist_ok=True)
 pack = os.path.join(out, "pack_n150_s7.txt")
 run([exe, "pack", "--n", "150", "--seed", "7", "--out", pack, "--quiet"])
