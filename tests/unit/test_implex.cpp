@@ -37,8 +37,8 @@ Extrapolated extrapolated(const LinkMaterial& m, const Vec3& eps, const std::vec
 TEST(Implex, StressOfTheHandExtrapolatedHistory) {
   LinkDamagePlastic m(kBase);
   // κ went 1.5 ε_0 → 2 ε_0 and ε_Sp (1e-5, −2e-5) → (3e-5, −1e-5) in the last step.
-  const std::vector<double> prev{1.5e-4, omega_hand(kBase, 1.5e-4), 1e-5, -2e-5};
-  const std::vector<double> comm{2.0e-4, omega_hand(kBase, 2.0e-4), 3e-5, -1e-5};
+  const std::vector<double> prev{1.5e-4, omega_hand(kBase, 1.5e-4), 1e-5, -2e-5, 0};
+  const std::vector<double> comm{2.0e-4, omega_hand(kBase, 2.0e-4), 3e-5, -1e-5, 0};
   const double r = 0.5;  // this step is half the last one
   const double kappa = 2.0e-4 + r * 0.5e-4, sp1 = 3e-5 + r * 2e-5, sp2 = -1e-5 + r * 1e-5;
   const double kn = (1 - omega_hand(kBase, kappa)) * kBase.kn;
@@ -53,7 +53,7 @@ TEST(Implex, StressOfTheHandExtrapolatedHistory) {
   EXPECT_LT((e.sigma - e.tangent * (tension - Vec3(0, sp1, sp2))).norm(), 1e-15);
 
   // The trial history is the implicit update of evaluate(), whatever the ratio.
-  std::vector<double> trial(4);
+  std::vector<double> trial(m.history_size());
   Vec3 s;
   Mat3 d;
   ASSERT_TRUE(m.evaluate(tension, comm.data(), trial.data(), kInfo, TangentKind::Consistent, s, d));
@@ -71,8 +71,8 @@ TEST(Implex, StressOfTheHandExtrapolatedHistory) {
 
 TEST(Implex, NonFiniteStrainIsInadmissible) {
   LinkDamagePlastic m(kBase);
-  const std::vector<double> h{2e-4, omega_hand(kBase, 2e-4), 0, 0};
-  std::vector<double> trial(4, -1.0);
+  const std::vector<double> h{2e-4, omega_hand(kBase, 2e-4), 0, 0, 0};
+  std::vector<double> trial(m.history_size(), -1.0);
   Vec3 s;
   Mat3 d;
   EXPECT_FALSE(m.evaluate_extrapolated(Vec3(NAN, 0, 0), h.data(), h.data(), 1.0, trial.data(), kInfo, s, d));
@@ -87,7 +87,7 @@ TEST(Implex, NonFiniteStrainIsInadmissible) {
 double implex_tension_error(const P& p, int steps, double q) {
   LinkDamagePlastic m(p);
   const double emax = p.eps0 + 6 * p.epsf;
-  std::vector<double> prev(4, 0.0), comm(4, 0.0);
+  std::vector<double> prev(m.history_size(), 0.0), comm(m.history_size(), 0.0);
   double worst = 0;
   for (int i = 1; i <= steps; ++i) {
     const double eps = emax * std::pow(double(i) / steps, q);
