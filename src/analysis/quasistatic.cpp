@@ -111,25 +111,16 @@ QuasiStaticSolver::QuasiStaticSolver(const Model& model, QuasiStaticSettings set
     LF_PETSC(MatSetNearNullSpace(P_, nsp));
   }
 
-  // SNES: Newton with line search; GMRES (the consistent tangent is
-  // nonsymmetric, indefinite after the peak) preconditioned by the stabilised
-  // Jacobian: factorised directly for the smallest cells, by a field split with
-  // GAMG on the particles beyond (use_split_preconditioner()). A periodic 3D
-  // cell fills its factor almost densely (N = 400, 2 406 DOFs: 1.6e6 entries,
-  // 11x the matrix; 0.3 s per factorisation, one per Newton iteration), while
-  // GAMG's set-up costs milliseconds there: 20 steps through the peak took 14 s
-  // with GAMG against 218 s with MUMPS LU (bench/RESULTS.md, "Quasi-static").
-  // GMRES is right-preconditioned, so that it converges on the true residual
-  // (the preconditioned one carries the zero-energy modes' components amplified
-  // by 1/ε: at N = 10⁴ it stagnates at ~1e-8 of its start), with modified
-  // Gram-Schmidt and a restart of 60: with classical Gram-Schmidt the Krylov
-  // basis loses orthogonality on these nearly singular Jacobians (a longer
-  // restart then needed more iterations, not fewer); measured at N = 10⁴,
-  // elastic steps: 66 iterations (left, classical, restart 30) → 52 (right,
-  // modified, restart 30) → 40 (right, modified, restart 60 or 100). A linear
-  // solve the iterative solver cannot finish is retried with the factorisation
-  // on cells small enough for it (fallback_direct()). Command-line options
-  // override all of it.
+  // SNES: Newton with line search. Implicitly: GMRES (the consistent tangent
+  // is nonsymmetric, indefinite after the peak), right-preconditioned so that
+  // it converges on the true residual (the preconditioned one carries the
+  // zero-energy modes amplified by 1/ε), modified Gram-Schmidt (classical loses
+  // orthogonality on these nearly singular Jacobians), restart 60. The
+  // preconditioner is the stabilised Jacobian, factorised for the smallest
+  // cells (a 3D periodic cell fills its factor almost densely) and a field split
+  // with GAMG on the particles beyond (bench/RESULTS.md, "Quasi-static"); a
+  // solve the iterative one cannot finish is retried with the factorisation on
+  // cells small enough (fallback_direct()). Command-line options override all.
   LF_PETSC(SNESCreate(model_.comm, snes_.out()));
   LF_PETSC(SNESSetType(snes_, SNESNEWTONLS));
   LF_PETSC(SNESSetFunction(snes_, nullptr, &QuasiStaticSolver::form_function, this));
@@ -259,8 +250,7 @@ QuasiStaticOutcome QuasiStaticSolver::run(const std::vector<LoadSegment>& segmen
   {
     // The linear solve stops well below the Newton tolerance in absolute
     // terms too: a Newton iteration that starts just above it would otherwise
-    // ask GMRES for 1e-10 of an already tiny residual, below rounding, and
-    // fail after 500 iterations (seen at N = 10⁴).
+    // ask the Krylov solver for 1e-10 of an already tiny residual, below rounding.
     KSP ksp;
     LF_PETSC(SNESGetKSP(snes_, &ksp));
     LF_PETSC(KSPSetTolerances(ksp, PETSC_DEFAULT, 1e-2 * 1e-10 * f_scale, PETSC_DEFAULT, PETSC_DEFAULT));

@@ -22,14 +22,13 @@ void QuasiStaticSolver::use_direct_factorisation(PC pc) {
 }
 
 // Why split: the frame-strain rows couple to every particle that has a periodic
-// link, so they are dense (N = 10⁴: ~10⁴ entries each). GAMG on the whole
-// Jacobian carries them into every coarse level, where its Galerkin products
-// slow down with them (N = 10⁴: 2.5 s per set-up, one per Newton iteration,
-// 0.5 s per level in MatPtAP). Split off, the particle block is as sparse as
-// the homogenization's and gets the same GAMG (block size 6, rigid-body near
-// null space, LinkFEM's coarsening defaults); the 6×6 frame block is factorised
+// link, so they are dense; GAMG on the whole Jacobian carries them into every
+// coarse level, whose Galerkin products slow down with them (bench/RESULTS.md,
+// "Quasi-static"). Split off, the particle block is as sparse as the
+// homogenization's and gets the same GAMG (block size 6, rigid-body near null
+// space, LinkFEM's coarsening defaults); the 6×6 frame block is factorised
 // (redundant LU). The additive split leaves out the two coupling blocks, a
-// perturbation of rank ≤ 12, which costs GMRES a few iterations, not more.
+// perturbation of rank ≤ 12, paid for in Krylov iterations.
 void QuasiStaticSolver::use_split_preconditioner(PC pc) {
   PetscInt lo, hi;
   LF_PETSC(MatGetOwnershipRange(P_, &lo, &hi));
@@ -112,9 +111,8 @@ bool QuasiStaticSolver::fallback_direct(SNESConvergedReason reason, PetscInt its
   // Jacobian, so GMRES converges again; it is dear (O(N^2) for a 3D periodic
   // cell), hence only for the step that needs it. It is a second KSP (options
   // prefix direct_), swapped in, so the first keeps its set-up for later steps.
-  // Beyond kDirectRetryDofs a factorisation costs more than cutting the step:
-  // at N = 10⁴ (60 000 DOFs) MUMPS LU took over 10 minutes and 2.6 GB, against
-  // 0.3 s at N = 400 (O(n²) work for a 3D periodic cell, ~30 s at N = 4 000).
+  // Beyond kDirectRetryDofs a factorisation (O(n²) work for a 3D periodic
+  // cell) costs more than cutting the step (bench/RESULTS.md, "Quasi-static").
   if (reason != SNES_DIVERGED_LINEAR_SOLVE || !settings_.control.direct_retry || direct_retry_ || !fault_.empty() ||
       model_.n_nodes() * kDofsPerNode > kDirectRetryDofs)
     return false;

@@ -6,7 +6,7 @@ the peak with exit 4: near separation Newton cycles at the kinks of (34) and
 along the slip of capped links, for every step size. Checks:
   1. exit 0, and the run ends with |S_load| < 3 % of its peak (measured: 1.6 %
      at the target strain), after the peak, with damage present;
-  2. the secant retry was what got it there (the log names it), so the test
+  2. the secant retry was what got it there (solver.log names it), so the test
      fails if that retry is removed or never reached;
   3. mixed control: the five free stresses S_yy..S_xy stayed at zero at every
      step (a lost constraint shows at ~1e-6 x peak; the tolerance allows 1e-9);
@@ -49,7 +49,10 @@ peak = S[i]
 ok &= check("near separation", S[-1] < 0.03 * peak and i < len(S) - 1 and s["n_damaged"][-1] > 0,
             f"end S_load = {S[-1]:.3e} = {S[-1] / peak:.4f} x peak {peak:.4e} at E_load = {E[-1]:.4e}, "
             f"{len(S)} steps")
-ok &= check("secant retry used", "with the secant Jacobian" in log, "the log names the retry")
+# stdout quotes the first notice of a step; solver.log holds every retry and cut.
+with open(os.path.join(out, "qs", "solver.log")) as f:
+    solver_log = f.read()
+ok &= check("secant retry used", "with the secant Jacobian" in solver_log, "solver.log names the retry")
 ok &= check_free_stresses_zero(s, peak)
 ok &= check_energy_balance(s, area_under_curve(s))
 dis = s["dissipated"][-1]
