@@ -178,7 +178,10 @@ class QuasiStaticRunner : public AnalysisRunner {
         std::fprintf(stderr, "linkfem: warning: the deck differs from the one that wrote %s\n", restart.c_str());
       resume_step = c.progress.step;
       restart_rows = c.own_rows_only ? " (each rank read its own rows)" : " (the writer's partition differs: every rank read all rows)";
-      if (settings_.integration == Integration::Implex && c.previous_history.empty() && c.progress.step > 0)
+      // (Links without history, e.g. LinkElastic, have nothing to extrapolate from.)
+      int missing = c.previous_history.size() != c.history.size() ? 1 : 0;
+      MPI_Allreduce(MPI_IN_PLACE, &missing, 1, MPI_INT, MPI_MAX, ctx.model.comm);
+      if (settings_.integration == Integration::Implex && missing && c.progress.step > 0)
         throw InputError("--restart: '" + restart +
                          "' has no links/history_previous, which integration implex extrapolates from (written "
                          "by an older linkfem)");

@@ -125,10 +125,10 @@ TEST(Hdf5Results, FileHoldsTheSolverState) {
   const auto u = read_doubles(f, "steps/000003/u");
   ASSERT_EQ(u.size(), size_t(6 * m.n_particle_nodes));
   for (size_t i = 0; i < u.size(); ++i) ASSERT_EQ(u[i], u3[i]) << i;
-  // History of step 3, in link order (one rank), padded to 4 columns.
+  // History of step 3, in link order (one rank), LinkDamagePlastic's 5 columns.
   const auto h = read_doubles(f, "steps/000003/history");
-  ASSERT_EQ(h.size(), 4 * m.links.size());
-  ASSERT_EQ(h3.size(), 4 * m.links.size());
+  ASSERT_EQ(h.size(), 5 * m.links.size());
+  ASSERT_EQ(h3.size(), 5 * m.links.size());
   for (size_t i = 0; i < h.size(); ++i) ASSERT_EQ(h[i], h3[i]) << i;
   // Macroscopic rows equal the StepResults.
   const auto E = read_doubles(f, "macro/E"), S = read_doubles(f, "macro/S"),
@@ -216,9 +216,11 @@ void expect_restart_continues_like_an_uninterrupted_run(const QuasiStaticSetting
     const StepResult& a = rest[i];
     const StepResult& b = full[2 + i];
     EXPECT_EQ(a.step, b.step);
-    EXPECT_NEAR((a.S - b.S).norm(), 0.0, 1e-12 * b.S.norm());
-    EXPECT_NEAR((a.E - b.E).norm(), 0.0, 1e-12 * b.E.norm());
-    EXPECT_NEAR(a.w_ext, b.w_ext, 1e-12 * b.w_ext);
+    // To the linear solver's tolerance: the restarted run sets its
+    // preconditioner up afresh where the uninterrupted one keeps an older one.
+    EXPECT_NEAR((a.S - b.S).norm(), 0.0, 1e-9 * b.S.norm());
+    EXPECT_NEAR((a.E - b.E).norm(), 0.0, 1e-9 * b.E.norm());
+    EXPECT_NEAR(a.w_ext, b.w_ext, 1e-9 * b.w_ext);
     EXPECT_EQ(a.n_damaged, b.n_damaged);
   }
 }

@@ -103,7 +103,7 @@ def cell(name, material, confinement, plugin=True):
         f.write("# isotropic compression to %g, then shear E_xy at fixed normal strains\n" % e)
         if plugin:  # by file name, found through LINKFEM_PLUGIN_PATH
             f.write('Plugin "libmohr_coulomb.so"\n')
-        f.write("Analysis quasistatic vtk_every -1\n")
+        f.write("Analysis quasistatic integration implicit vtk_every -1\n")
         f.write('Packing file "%s"\n' % packing)
         f.write("Links ratio 1.05 material 1\n")
         f.write("Material 1 %s\n" % material)
@@ -188,7 +188,7 @@ def cubic_plateau(name, mu, e):
     deck = os.path.join(work, name + ".in")
     with open(deck, "w") as f:
         f.write('Plugin "libmohr_coulomb.so"\n')
-        f.write("Analysis quasistatic vtk_every -1\n")
+        f.write("Analysis quasistatic integration implicit vtk_every -1\n")
         f.write('Packing file "%s"\n' % cubic)
         f.write("Links ratio 1.05 material 1\n")
         f.write("Material 1 MohrCoulombDamage %s mu %g\n" % (common, mu))
