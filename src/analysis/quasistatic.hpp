@@ -204,7 +204,10 @@ class QuasiStaticSolver {
   /// say why not (false).
   bool relax(long step, double peak, int max_solves, StepResult* r, PetscInt* its, PetscInt* lits, int* solves,
              std::string* why);
-  static constexpr int kStepRelaxations = 8, kMaxRelaxations = 500;
+  static constexpr int kStepRelaxations = 8, kMaxRelaxations = 100;
+  /// A step at min_step whose corrections still change its stress by up to
+  /// this multiple of implex_tolerance after kMaxRelaxations is accepted.
+  static constexpr double kCycleTolerance = 10;
   /// The free frame-stress rows converge to this fraction of the stress level.
   static constexpr double kFreeStressTolerance = 1e-9;
   std::string nonfinite_residual(Vec x, Vec F);

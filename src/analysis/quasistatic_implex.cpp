@@ -72,11 +72,27 @@ bool QuasiStaticSolver::relax(long step, double peak, int max_solves, StepResult
       return true;
     }
   }
+  implex_ratio_ = ratio;
+  // At the smallest step the corrections can cycle (a link switching between
+  // an open and a closed crack, or slip directions) with the change per
+  // correction still small: such a step is accepted, its error in steps.csv
+  // and a notice; a larger one fails the step.
+  if (max_solves == kMaxRelaxations && previous <= kCycleTolerance * settings_.implex_tolerance) {
+    r->implex_error = previous;
+    if (notice_) {
+      char text[200];
+      std::snprintf(text, sizeof text,
+                    "accepted: step %ld, IMPL-EX corrections cycle at the smallest step (last change %.3g, "
+                    "tolerance %.3g)",
+                    step, previous, settings_.implex_tolerance);
+      notice_(text);
+    }
+    return true;
+  }
   char text[160];
   std::snprintf(text, sizeof text, "IMPL-EX error %.3g > %.3g after %d corrections at this load",
                 r->implex_error, settings_.implex_tolerance, max_solves);
   *why = text;
-  implex_ratio_ = ratio;
   return false;
 }
 
