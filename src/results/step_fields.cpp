@@ -101,7 +101,7 @@ bool parse_steps_csv_row(const std::string& header, const std::string& row, Step
       const std::string name = column(f, c);
       size_t k = 0;
       while (k < names.size() && names[k] != name) ++k;
-      if (k == names.size()) continue;  // a table written before this column
+      if (k == names.size()) continue;  // a table without this column keeps the default
       if (k >= values.size() || values[k].empty()) return false;
       const std::string& text = values[k];
       if (f.kind == K::Word) {
