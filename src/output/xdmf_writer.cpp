@@ -20,11 +20,23 @@ std::string item(const std::string& h5, const std::string& dataset, long rows, l
          std::to_string(precision) + "\" Format=\"HDF\">" + h5 + ":" + dataset + "</DataItem>";
 }
 
-/// Columns [col, col + n) of a rows × cols float64 dataset.
-std::string columns(const std::string& h5, const std::string& dataset, long rows, long cols, long col, long n) {
-  return "<DataItem ItemType=\"HyperSlab\" Dimensions=\"" + dims(rows, n) + "\" Type=\"HyperSlab\">"
-         "<DataItem Dimensions=\"3 2\" Format=\"XML\">0 " + std::to_string(col) + " 1 1 " + std::to_string(rows) +
-         " " + std::to_string(n) + "</DataItem>" + item(h5, dataset, rows, cols) + "</DataItem>";
+/// Column `col` of a rows × cols float64 dataset, as a one-dimensional hyperslab
+/// (stride cols) of the dataset seen flat: libXdmf3, behind ParaView's Xdmf3
+/// readers, takes the first index of a 2-D hyperslab as the fastest varying
+/// and would read other values of a row-major HDF5 dataset; 1-D is unambiguous.
+std::string column(const std::string& h5, const std::string& dataset, long rows, long cols, long col) {
+  return "<DataItem ItemType=\"HyperSlab\" Dimensions=\"" + dims(rows, 0) + "\" Type=\"HyperSlab\">"
+         "<DataItem Dimensions=\"3 1\" Format=\"XML\">" + std::to_string(col) + " " + std::to_string(cols) + " " +
+         std::to_string(rows) + "</DataItem>" + item(h5, dataset, rows * cols, 0) + "</DataItem>";
+}
+
+/// Columns col, col + 1, col + 2 as a rows × 3 vector: the three columns
+/// interlaced (the XDMF 3 operator '#'; each read by JOIN first, since '#'
+/// takes its type from its operands before reading them).
+std::string vector3(const std::string& h5, const std::string& dataset, long rows, long cols, long col) {
+  return "<DataItem ItemType=\"Function\" Function=\"JOIN($0) # JOIN($1) # JOIN($2)\" Dimensions=\"" + dims(rows, 3) + "\">" +
+         column(h5, dataset, rows, cols, col) + column(h5, dataset, rows, cols, col + 1) +
+         column(h5, dataset, rows, cols, col + 2) + "</DataItem>";
 }
 
 std::string attribute(const std::string& name, const char* kind, const char* centre, const std::string& data) {
@@ -67,8 +79,8 @@ std::string XdmfSeries::grids(long step) const {
        " <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" + std::to_string(np) +
        "\" NodesPerElement=\"1\">" + item(h5, "/nodes/vertex", np, 0, "Int") + "</Topology>\n"
        " <Geometry GeometryType=\"XYZ\">" + item(h5, "/nodes/x", np, 3) + "</Geometry>\n";
-  s += attribute("displacement", "Vector", "Node", columns(h5, g + "/u", np, 6, 0, 3));
-  s += attribute("rotation", "Vector", "Node", columns(h5, g + "/u", np, 6, 3, 3));
+  s += attribute("displacement", "Vector", "Node", vector3(h5, g + "/u", np, 6, 0));
+  s += attribute("rotation", "Vector", "Node", vector3(h5, g + "/u", np, 6, 3));
   s += attribute("radius", "Scalar", "Node", item(h5, "/nodes/radius", np, 0));
   s += attribute("particle_index", "Scalar", "Node", item(h5, "/nodes/particle_index", np, 0, "Int"));
   s += "</Grid>\n";
@@ -89,7 +101,7 @@ std::string XdmfSeries::grids(long step) const {
     s += attribute("length", "Scalar", "Cell", item(h5, "/links/length", nl, 0));
     s += attribute("link_id", "Scalar", "Cell", item(h5, "/links/global_id", nl, 0, "Int"));
     for (long c = 0; c < nh; ++c)
-      s += attribute(l.history_columns[size_t(c)], "Scalar", "Cell", columns(h5, g + "/history", nl, nh, c, 1));
+      s += attribute(l.history_columns[size_t(c)], "Scalar", "Cell", column(h5, g + "/history", nl, nh, c));
     s += "</Grid>\n";
   }
   return s + "</Grid>\n";

@@ -12,8 +12,8 @@ under dissipation control and the test stays short.
      half-way through the rest, and restarted again from the checkpoint left
      behind: steps.csv holds every row of the uninterrupted run, to 1e-10
      relative (in practice identical), and results.h5 all its steps;
-     The .pvd collections and results.xmf of the restarted folder list the
-     steps of both runs.
+     The .pvd collections and results.xmf (read by libXdmf3) of the
+     restarted folder list the steps of both runs.
   3. scripts/h5_to_vtk.py: the VTK files it makes from results.h5, read with
      VTK's reader (python3-vtk9), hold the arrays of the VTK files the run
      wrote itself at its last step, by the same names, to 1e-8.
@@ -149,8 +149,18 @@ import xml.etree.ElementTree as ET  # noqa: E402
 for kind in ("particles", "facets"):
     listed = [int(d.get("timestep")) for d in ET.parse(os.path.join(stop, f"{kind}.pvd")).getroot().iter("DataSet")]
     ok &= check(f"{kind}.pvd covers the whole run", listed == [K, n], f"steps {listed}")
-times = [int(t.get("Value")) for t in ET.parse(os.path.join(stop, "results.xmf")).getroot().iter("Time")]
-ok &= check("results.xmf covers the whole run", times == list(range(1, n + 1)), f"{len(times)} times, {n} steps")
+# results.xmf read by libXdmf3 (ParaView's XDMF library): every step of both
+# runs, a step of the stopped run (K) with the damage results.h5 holds.
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "output_readers"))
+import xdmf_library  # noqa: E402
+
+series = xdmf_library.TimeSeries(os.path.join(stop, "results.xmf"))
+times = [int(t) for t, _ in series.steps]
+with h5py.File(os.path.join(stop, "results.h5"), "r") as f:
+    dK = np.abs(series.steps[K - 1][1]["facets"].attribute("damage") - f[f"steps/{K:06d}/damage"][:]).max() \
+        if times == list(range(1, n + 1)) else float("inf")
+ok &= check("results.xmf covers the whole run", times == list(range(1, n + 1)) and dK == 0,
+            f"{len(times)} times, {n} steps; damage at step {K} against results.h5: max diff {dK:.1e}")
 
 # 3. VTK from the results file against the run's own VTK output, both read
 # with VTK's own reader: the same arrays by name, equal to the printed digits.

@@ -6,12 +6,14 @@ with the readers their users have, against results.h5 (h5py):
      by link_id), the total area of the broken facets (by the file's own
      polygons, measured by VTK, and by its area array) — all as in
      results.h5 at that step; the .pvd collections list exactly those files;
-  2. results.xmf: well-formed XDMF whose every DataItem (HDF5 datasets and
-     hyperslabs of them) resolves in results.h5 to its declared dimensions,
-     one time per step of the file, and whose attributes at a VTK step equal
-     the VTK arrays of the same name (one naming for both). (Debian 12's
-     XDMF readers cannot be used: python3-xdmf does not load, VTK 9.1 is
-     built without its XDMF module; the resolution is done here by hand);
+  2. results.xmf, read by libXdmf3, the XDMF library behind ParaView's
+     Xdmf3 reader (xdmf_library.py: Debian 12's VTK 9.1 is built without
+     its XDMF module and python3-xdmf does not load): one time per step of
+     results.h5, every array (HDF5 datasets, hyperslabs of them) of the
+     declared size, and at every step the facet count, the damage of the most
+     damaged link, the total area of the broken facets (by the XDMF polygons)
+     and the particles' u as in results.h5; at a VTK step its attributes
+     equal the VTK arrays of the same name (one naming for both);
   3. crack.png: 1200 x 1000 pixels, with pixels of the opening colour scale
      beyond those of an early step's picture without broken facets.
 usage: check_readers.py LINKFEM DATA_DIR OUT_DIR"""
@@ -28,6 +30,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "qs_common"))
 from qs_tools import check, run, write_deck  # noqa: E402
 
 import vtk  # noqa: E402  (python3-vtk9)
+import xdmf_library  # noqa: E402  (libXdmf3)
 from vtk.util.numpy_support import vtk_to_numpy  # noqa: E402
 
 SCRIPTS = os.path.join(os.path.dirname(__file__), "..", "..", "..", "scripts")
@@ -96,54 +99,62 @@ for s in vtk_steps:
 ok &= check("the run separates", h5["steps"][f"{last:06d}"]["broken"][:].sum() > 0,
             f"{int(h5['steps'][f'{last:06d}']['broken'][:].sum())} broken links at step {last}")
 
-# 2. The XDMF description.
-root = ET.parse(os.path.join(qs, "results.xmf")).getroot()
-
-
-def resolve(item):
-    """The array a DataItem stands for, from results.h5 (HDF, XML, HyperSlab)."""
-    dims = [int(d) for d in item.get("Dimensions").split()]
-    if item.get("ItemType") == "HyperSlab":
-        sel, src = list(item)
-        start, stride, count = np.array(sel.text.split(), dtype=int).reshape(3, -1)
-        a = resolve(src)[tuple(slice(b, b + s * c, s) for b, s, c in zip(start, stride, count))]
-    elif item.get("Format") == "HDF":
-        name, path = item.text.strip().split(":")
-        assert name == "results.h5", name
-        a = h5[path][:]
-    else:
-        a = np.array(item.text.split(), dtype=float)
-    a = a.reshape(dims) if a.size == np.prod(dims) else None
-    return a
-
-
-times, bad = [], []
-for step_grid in root.find("Domain").find("Grid"):
-    t = int(float(step_grid.find("Time").get("Value")))
-    times.append(t)
-    for grid in step_grid.findall("Grid"):
-        for node in grid.iter("DataItem"):
-            if node.get("ItemType") == "HyperSlab" or node.get("Format") == "HDF":
-                try:
-                    if resolve(node) is None:
-                        bad.append(f"step {t} {grid.get('Name')}: {node.text} has not the declared size")
-                except (KeyError, AssertionError) as e:
-                    bad.append(f"step {t} {grid.get('Name')}: {e}")
-        if t in vtk_facets and grid.get("Name") == "facets":
-            for a in grid.findall("Attribute"):
-                mine = resolve(a.find("DataItem")).reshape(n_links, -1)
-                theirs = vtk_facets[t].get(a.get("Name"))
-                if theirs is None:
-                    bad.append(f"step {t}: XDMF attribute {a.get('Name')} is not in the VTK file")
-                    continue
-                f = vtk_facets[t]
-                row = {int(i): k for k, i in enumerate(f["link_id"])}
-                theirs = theirs.reshape(n_links, -1)[[row[int(i)] for i in gid]]
-                if not np.array_equal(mine.astype(float), theirs.astype(float)):
-                    bad.append(f"step {t}: {a.get('Name')} differs between results.xmf and the VTK file")
+# 2. results.xmf read by libXdmf3 (the library of ParaView's Xdmf3 reader):
+# one time per step of results.h5; at every step the declared sizes of all
+# its arrays (HDF5 datasets and hyperslabs) hold, the facet count, the damage
+# of the chosen link and the total area of the broken facets (by the XDMF
+# polygons themselves) are those of results.h5, and the particles' u; at a
+# VTK step every attribute equals the VTK array of the same name.
+series = xdmf_library.TimeSeries(os.path.join(qs, "results.xmf"))
 steps_h5 = sorted(int(k) for k in h5["steps"])
-ok &= check("XDMF times = the steps of results.h5", times == steps_h5, f"{len(times)} steps")
-ok &= check("XDMF data items resolve, attributes = VTK arrays", not bad, "; ".join(bad[:3]) or "all of them")
+times = [int(t) for t, _ in series.steps]
+ok &= check("XDMF times = the steps of results.h5", times == steps_h5, f"{len(times)} steps, {times[0]} … {times[-1]}")
+area = h5["links/area"][:]
+bad, shown = [], []
+for time_value, grids in series.steps:
+    t = int(time_value)
+    g5 = h5[f"steps/{t:06d}"]
+    p, fc = grids.get("particles"), grids.get("facets")
+    if p is None or fc is None:
+        bad.append(f"step {t}: grids {sorted(grids)}")
+        continue
+    arrays = {}
+    for grid, n in ((p, n_nodes), (fc, n_links)):
+        for name in grid.attribute_names():
+            try:
+                arrays[grid.name, name] = grid.attribute(name)
+            except RuntimeError as e:
+                bad.append(f"step {t}: {e}")
+    u = g5["u"][:]
+    du = max(np.abs(arrays["particles", "displacement"] - u[:, :3]).max(),
+             np.abs(arrays["particles", "rotation"] - u[:, 3:]).max())
+    pts, poly = fc.points(), fc.connectivity()
+    v = pts[poly]  # facets x corners x 3: the polygon areas by the XDMF topology and geometry
+    polygon_area = 0.5 * np.linalg.norm(np.cross(v, np.roll(v, -1, axis=1)).sum(axis=1), axis=1)
+    broken, damage = g5["broken"][:] == 1, g5["damage"][:]
+    chosen = int(np.argmax(damage))
+    a_h5, a_xdmf = float(area[broken].sum()), float(polygon_area[arrays["facets", "broken"] == 1].sum())
+    if (p.n_elements, fc.n_elements) != (n_nodes, n_links) or du != 0 \
+            or arrays["facets", "damage"][chosen] != damage[chosen] or abs(a_xdmf - a_h5) > 1e-5 * max(a_h5, 1):
+        bad.append(f"step {t}: {p.n_elements} particles, {fc.n_elements} facets, max |du| {du:.1e}, omega of link "
+                   f"{gid[chosen]} {arrays['facets', 'damage'][chosen]} ({damage[chosen]}), broken area {a_xdmf} ({a_h5})")
+    if t == last:
+        shown = [f"{fc.n_elements} facets", f"omega of link {gid[chosen]} = {damage[chosen]:.6f}",
+                 f"broken area {a_xdmf:.6f} (results.h5: {a_h5:.6f})"]
+    if t in vtk_facets:
+        f = vtk_facets[t]
+        row = {int(i): k for k, i in enumerate(f["link_id"])}
+        order = [row[int(i)] for i in gid]
+        for (grid, name), a in arrays.items():
+            if grid != "facets":
+                continue
+            theirs = f.get(name)
+            if theirs is None:
+                bad.append(f"step {t}: XDMF attribute {name} is not in the VTK file")
+            elif not np.array_equal(a.reshape(n_links, -1), theirs.reshape(n_links, -1)[order].astype(float)):
+                bad.append(f"step {t}: {name} differs between results.xmf and the VTK file")
+ok &= check("libXdmf3 reads every step as results.h5 holds it, attributes = VTK arrays", not bad,
+            "; ".join(bad[:3]) or f"last step: {', '.join(shown)}")
 
 # 3. The crack picture.
 import matplotlib.image as mpimg  # noqa: E402
