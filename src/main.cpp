@@ -6,27 +6,12 @@
 #include "app/commands.hpp"
 
 static void usage() {
-  std::printf(
-      "LinkFEM %s: particle models of solids on PETSc\n\n"
-      "usage:\n"
-      "  linkfem DECK [-o OUTDIR] [--plugin LIB]... [--restart CKPT] [--overwrite] [PETSc options]\n"
-      "                                              run the analysis described by a deck;\n"
-      "                                              an output folder holding an earlier run is\n"
-      "                                              refused unless --overwrite (which removes\n"
-      "                                              that run's files); --restart continues a\n"
-      "                                              quasistatic run in its checkpoint's folder;\n"
-      "                                              --plugin loads a material plug-in\n"
-      "                                              (also: the deck's Plugin records; search\n"
-      "                                              path: LINKFEM_PLUGIN_PATH, ':'-separated)\n"
-      "  linkfem pack --n N --seed S [--radius R] --out FILE\n"
-      "                                              make a jammed periodic packing\n"
-      "  linkfem sweep --n LIST --seeds LIST --ratio LIST --ksr LIST --out FILE.csv\n"
-      "                                              micro-macro study, one CSV row per run\n"
-      "  linkfem calibrate --E E --nu NU --ratio I_R [--n N --seeds K] [--json]\n"
-      "                                              k_N, k_S that give the target E, nu\n"
-      "  linkfem --list [--plugin LIB]...            list registered materials and elements\n"
-      "  linkfem --help | --version\n",
-      LINKFEM_VERSION);
+  std::printf("LinkFEM %s: particle models of solids on PETSc\n\nusage:\n", LINKFEM_VERSION);
+  for (const auto& t : {linkfem::deck_command_text(), linkfem::pack_command_text(), linkfem::sweep_command_text(),
+                        linkfem::calibrate_command_text(), linkfem::list_command_text()})
+    std::printf("  %s\n      %s\n", t.synopsis.c_str(), t.summary.c_str());
+  std::printf("  linkfem --help | --version\n\n"
+              "Each command's --help lists its options; all of them: docs/deck-reference.md.\n");
 }
 
 int main(int argc, char** argv) {

@@ -41,6 +41,8 @@ std::vector<std::string> split(const std::string& opt, const std::string& text) 
 }
 }  // namespace
 
+std::vector<std::string> parse_word_list(const std::string& opt, const std::string& text) { return split(opt, text); }
+
 std::vector<double> parse_double_list(const std::string& opt, const std::string& text) {
   std::vector<double> v;
   for (const auto& s : split(opt, text)) v.push_back(parse_double(opt, s));

@@ -9,6 +9,7 @@
 
 #include "analysis/calibrate.hpp"
 #include "analysis/sweep_args.hpp"
+#include "app/command_line.hpp"
 #include "app/commands.hpp"
 #include "app/petsc_main.hpp"
 #include "output/json.hpp"
@@ -18,22 +19,48 @@ namespace linkfem {
 
 namespace {
 
-const char* kCalibrateUsage =
-    "usage: linkfem calibrate --E E --nu NU --ratio I_R [--n N] [--seeds K] [options]\n"
-    "  --E E             target Young's modulus (k_N and k_S come out in its unit)\n"
-    "  --nu NU           target Poisson's ratio\n"
-    "  --ratio I_R       interaction ratio (links where L <= 2 I_R R)\n"
-    "  --n N             particles per packing (default 400)\n"
-    "  --seeds K         packings averaged, seeds 1..K (default 3); seed K+1 checks the result\n"
-    "  --first-seed S    first seed (default 1)\n"
-    "  --cache DIR       keep generated packings here (default: none)\n"
-    "  --packings LIST   instead of generating: calibrate on these files (K = their number)\n"
-    "  --check-packing F with --packings: the packing of the final check\n"
-    "  --threads T       packing generator threads (default: all)\n"
-    "  --tol X           |nu - target| at the root (default 1e-4)\n"
-    "  --json            one JSON object on stdout\n"
-    "  --quiet           no progress lines\n"
-    "exit status: 0 calibrated; 1 bad input or a target the model cannot reach (the message says why)\n";
+struct CalibrateCommandLine {
+  CalibrateOptions o;
+  bool json = false, quiet = false, have_E = false, have_nu = false, have_ratio = false;
+};
+
+CommandSpec calibrate_spec(CalibrateCommandLine& cl) {
+  auto& o = cl.o;
+  const CalibrateOptions d;
+  return {"calibrate",
+          "linkfem calibrate --E E --nu NU --ratio I_R [--n N] [--seeds K] [options]",
+          "k_N and k_S that give a target E and nu (docs/homogenization.md, \"Calibration\").",
+          {{"--E", "E", "required", "target Young's modulus (k_N and k_S come out in its unit)",
+            [&cl](const std::string& v) { cl.o.E = parse_double("--E", v), cl.have_E = true; }},
+           {"--nu", "NU", "required", "target Poisson's ratio",
+            [&cl](const std::string& v) { cl.o.nu = parse_double("--nu", v), cl.have_nu = true; }},
+           {"--ratio", "I_R", "required", "interaction ratio (links where L <= 2 I_R R)",
+            [&cl](const std::string& v) { cl.o.ratio = parse_double("--ratio", v), cl.have_ratio = true; }},
+           {"--n", "N", default_number(double(d.n)), "particles per packing",
+            [&o](const std::string& v) { o.n = parse_integer("--n", v); }},
+           {"--seeds", "K", default_number(d.seeds), "packings averaged, seeds S..S+K-1; the next seed checks the result",
+            [&o](const std::string& v) { o.seeds = int(parse_integer("--seeds", v)); }},
+           {"--first-seed", "S", default_number(double(d.first_seed)), "first seed",
+            [&o](const std::string& v) { o.first_seed = std::uint64_t(parse_integer("--first-seed", v)); }},
+           {"--cache", "DIR", "none", "keep generated packings here",
+            [&o](const std::string& v) { o.cache_dir = v; }},
+           {"--packings", "LIST", "", "instead of generating: calibrate on these files (K = their number)",
+            [&o](const std::string& v) {
+              o.packing_files = parse_word_list("--packings", v);
+              o.seeds = int(o.packing_files.size());
+            }},
+           {"--check-packing", "F", "", "with --packings: the packing of the final check",
+            [&o](const std::string& v) { o.check_packing = v; }},
+           {"--threads", "T", "all", "packing generator threads",
+            [&o](const std::string& v) { o.threads = int(parse_integer("--threads", v)); }},
+           {"--tol", "X", default_number(d.nu_tol), "|nu - target| at the root",
+            [&o](const std::string& v) { o.nu_tol = parse_double("--tol", v); }},
+           {"--json", "", "", "one JSON object on stdout", [&cl](const std::string&) { cl.json = true; }},
+           {"--quiet", "", "", "no progress lines", [&cl](const std::string&) { cl.quiet = true; }}},
+          "PETSc options (-ksp_type, -pc_type, ...) are passed on.\n"
+          "exit status: 0 calibrated; 1 bad input or a target the model cannot reach (the message says why)\n",
+          [](const std::string&, const std::string*) {}};  // read by PETSc from its options database
+}
 
 void print_json(const CalibrateOptions& o, const CalibrationResult& r) {
   JsonWriter j;
@@ -76,60 +103,22 @@ void print_text(const CalibrateOptions& o, const CalibrationResult& r) {
 int calibrate_command(int argc, char** argv) {
   for (int a = 1; a < argc; ++a)
     if (std::string(argv[a]) == "--help" || std::string(argv[a]) == "-h") {
-      std::fputs(kCalibrateUsage, stdout);
+      std::fputs(calibrate_command_text().help.c_str(), stdout);
       return 0;
     }
   static const char help[] = "linkfem calibrate (see --help)\n";
-  bool json = false;
+  CalibrateCommandLine cl;
+  // --json is known before the parse, so that a parse error is reported as JSON too.
+  for (int a = 1; a < argc; ++a) cl.json = cl.json || std::string(argv[a]) == "--json";
   const auto json_error = [&](const InputError& e) {
-    if (json) std::printf("{\"ok\": false, \"error\": %s}\n", json_quote(e.what()).c_str());
+    if (cl.json) std::printf("{\"ok\": false, \"error\": %s}\n", json_quote(e.what()).c_str());
   };
   return run_under_petsc(argc, argv, help, [&](int rank) {
-    CalibrateOptions o;
-    bool quiet = false, have_E = false, have_nu = false, have_ratio = false;
-    const std::vector<std::string> names = {"--E", "--nu", "--ratio", "--n", "--seeds", "--first-seed", "--cache",
-                                            "--threads", "--tol", "--json", "--quiet", "--packings",
-                                            "--check-packing"};
-    for (int a = 1; a < argc; ++a) {
-      const std::string s = argv[a];
-      if (s == "--json") { json = true; continue; }
-      if (s == "--quiet") { quiet = true; continue; }
-      if (s.rfind("--", 0) != 0) {
-        if (s.size() > 1 && s[0] == '-') {  // a PETSc option (and its value, if any)
-          if (a + 1 < argc && argv[a + 1][0] != '-') ++a;
-          continue;
-        }
-        throw InputError("calibrate: unexpected argument '" + s + "'");
-      }
-      bool known = false;
-      for (const auto& n : names) known = known || n == s;
-      if (!known) throw InputError("calibrate: unknown option '" + s + "'" + did_you_mean(s, names));
-      if (a + 1 >= argc) throw InputError("calibrate: " + s + " needs a value");
-      const std::string v = argv[++a];
-      if (s == "--E") o.E = parse_double(s, v), have_E = true;
-      else if (s == "--nu") o.nu = parse_double(s, v), have_nu = true;
-      else if (s == "--ratio") o.ratio = parse_double(s, v), have_ratio = true;
-      else if (s == "--n") o.n = parse_integer(s, v);
-      else if (s == "--seeds") o.seeds = int(parse_integer(s, v));
-      else if (s == "--first-seed") o.first_seed = std::uint64_t(parse_integer(s, v));
-      else if (s == "--cache") o.cache_dir = v;
-      else if (s == "--threads") o.threads = int(parse_integer(s, v));
-      else if (s == "--tol") o.nu_tol = parse_double(s, v);
-      else if (s == "--check-packing") o.check_packing = v;
-      else if (s == "--packings") {
-        o.packing_files.clear();
-        std::string item;
-        for (size_t p = 0; p <= v.size(); ++p)
-          if (p == v.size() || v[p] == ',') {
-            if (!item.empty()) o.packing_files.push_back(item);
-            item.clear();
-          } else {
-            item += v[p];
-          }
-        o.seeds = int(o.packing_files.size());
-      }
-    }
-    if (!have_E || !have_nu || !have_ratio) throw InputError("calibrate: --E, --nu and --ratio are required");
+    parse_command_line(calibrate_spec(cl), argc, argv);
+    CalibrateOptions& o = cl.o;
+    const bool json = cl.json, quiet = cl.quiet;
+    if (!cl.have_E || !cl.have_nu || !cl.have_ratio)
+      throw InputError("calibrate: --E, --nu and --ratio are required");
     PetscBool set = PETSC_FALSE;
     PetscOptionsHasName(nullptr, nullptr, "-linkfem_count_modes", &set);
     if (!set) PetscOptionsSetValue(nullptr, "-linkfem_count_modes", "false");
@@ -144,6 +133,9 @@ int calibrate_command(int argc, char** argv) {
   }, json_error);
 }
 
-const char* calibrate_usage() { return kCalibrateUsage; }
+CommandText calibrate_command_text() {
+  CalibrateCommandLine cl;
+  return describe(calibrate_spec(cl));
+}
 
 }  // namespace linkfem

@@ -1,5 +1,7 @@
 #pragma once
 /// Subcommands of the `linkfem` program. Each returns the process exit code.
+#include "app/command_line.hpp"
+
 namespace linkfem {
 
 /// `linkfem DECK [-o OUTDIR] [PETSc options]`: run the analysis a deck describes.
@@ -20,9 +22,12 @@ int calibrate_command(int argc, char** argv);
 /// elements and analyses; --markdown: the whole reference (docs/deck-reference.md).
 int list_command(int argc, char** argv);
 
-/// The usage texts of pack, sweep and calibrate (their --help), for the reference.
-const char* pack_usage();
-const char* sweep_usage();
-const char* calibrate_usage();
+/// The command lines as the parsers declare them (app/command_line.hpp), for
+/// `linkfem --help` and the reference, in the order `linkfem --help` lists them.
+CommandText deck_command_text();
+CommandText pack_command_text();
+CommandText sweep_command_text();
+CommandText calibrate_command_text();
+CommandText list_command_text();
 
 }  // namespace linkfem

@@ -2,12 +2,12 @@
 // parsers check against, so a test can compare it with the committed document.
 #include "app/deck_reference.hpp"
 
-#include <iterator>
 #include <map>
 #include <string>
 #include <utility>
 
 #include "app/commands.hpp"
+#include "app/linkfem_options.hpp"
 #include "deck/param_text.hpp"
 #include "deck/record_doc.hpp"
 #include "registry/analysis_registry.hpp"
@@ -17,57 +17,6 @@
 namespace linkfem {
 
 namespace {
-
-struct OptionDoc {
-  const char* name;
-  const char* value;
-  const char* default_value;
-  const char* doc;
-};
-
-// Options of `linkfem DECK` itself, then the PETSc-database options LinkFEM
-// reads (PetscOptionsGet*): each is named here once; the test deck_reference
-// checks that every one the sources read is listed.
-const OptionDoc kDeckCommandOptions[] = {
-    {"-o, --output", "OUTDIR", "the deck's `Output dir`", "output folder, relative to the working directory"},
-    {"--plugin", "LIB", "—", "load a material plug-in (relative to the working directory, then LINKFEM_PLUGIN_PATH); repeatable"},
-    {"--max-input-mb", "N", "256", "largest deck or packing file read, in MiB"},
-    {"--restart", "FILE.h5", "—", "continue a quasistatic run from its checkpoint.h5 (docs/hdf5.md)"},
-    {"--overwrite", "(flag)", "off", "replace an earlier run's files in the output folder (without it such a folder is refused)"},
-};
-
-const OptionDoc kLinkfemOptions[] = {
-    {"-linkfem_partition", "metis|ptscotch|contiguous", "metis",
-     "partitioner of the particles over the ranks (docs/parallel.md)"},
-    {"-linkfem_stabilization", "EPS", "1e-8",
-     "relative shift ε·S of the preconditioning matrix that keeps the zero-energy modes (docs/architecture.md)"},
-    {"-linkfem_count_modes", "true|false", "true up to 3 000 DOFs",
-     "count the zero-energy modes (a sparse factorisation) in a homogenization"},
-    {"-linkfem_hardware_bound", "(flag)", "off",
-     "a homogenization measures the memory bandwidth and one SpMV and reports its phases in those units"},
-    {"-linkfem_sweep_reuse", "0|1", "1",
-     "a sweep keeps the link graph, matrices and solver set-up of a (packing, I_R) for all k_S/k_N"},
-    {"-linkfem_stop_after_step", "K", "0 (never)",
-     "end a quasistatic run after step K's outputs and checkpoint, as an interruption would (tests)"},
-    {"-linkfem_restart", "FILE.h5", "—", "set by `--restart`"},
-};
-
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '|') out += '\\';
-    out += c;
-  }
-  return out;
-}
-
-std::string option_table(const OptionDoc* begin, const OptionDoc* end) {
-  std::string s = "| option | value | default | meaning |\n|---|---|---|---|\n";
-  for (const OptionDoc* o = begin; o != end; ++o)
-    s += std::string("| `") + o->name + "` | " + escape(o->value) + " | " + escape(o->default_value) + " | " +
-         escape(o->doc) + " |\n";
-  return s;
-}
 
 // The unit of a real-valued key, by its name: a key name means the same quantity
 // in every record (docs/model.md, "Units"). A real key missing here prints "?",
@@ -83,7 +32,6 @@ const std::map<std::string, std::string> kUnits = {
 std::string keys(const ParamSpec& spec) {
   if (spec.decls().empty()) return "No keys.\n";
   std::string s = "| key | type | default | range | unit | meaning |\n|---|---|---|---|---|---|\n";
-  auto cell = [](const std::string& v) { return v.empty() ? std::string("—") : escape(v); };
   for (const auto& d : spec.decls()) {
     std::string unit = "—";
     if (d.type == ParamType::Real) unit = kUnits.count(d.name) ? kUnits.at(d.name) : "?";
@@ -92,8 +40,8 @@ std::string keys(const ParamSpec& spec) {
       for (const auto& w : d.choices) c += (c.empty() ? "" : ", ") + w;
       return c;
     }();
-    s += "| `" + d.name + "` | " + type_name(d) + " | " + cell(default_text(d)) + " | " + cell(range) + " | " +
-         unit + " | " + cell(d.doc) + " |\n";
+    s += "| `" + d.name + "` | " + type_name(d) + " | " + table_cell(default_text(d)) + " | " + table_cell(range) +
+         " | " + unit + " | " + table_cell(d.doc) + " |\n";
   }
   return s;
 }
@@ -106,7 +54,7 @@ std::string record_section(const RecordDoc& d, const std::string& heading) {
   }
   if (!d.extra_keys.empty()) {
     s += "| key | values | meaning |\n|---|---|---|\n";
-    for (const auto& k : d.extra_keys) s += "| `" + k.at(0) + "` | " + escape(k.at(1)) + " | " + escape(k.at(2)) + " |\n";
+    for (const auto& k : d.extra_keys) s += "| `" + k.at(0) + "` | " + table_cell(k.at(1)) + " | " + table_cell(k.at(2)) + " |\n";
     s += "\n";
   }
   return s;
@@ -153,16 +101,17 @@ std::string deck_reference_markdown() {
       if (const RecordDoc* d = find_record_doc(docs, kw)) s += record_section(*d, "####");
   }
 
-  s += "## Command line\n### linkfem DECK [options] [PETSc options]\n" +
-       option_table(std::begin(kDeckCommandOptions), std::end(kDeckCommandOptions)) +
-       "\nEvery PETSc option (`-ksp_`, `-pc_`, `-snes_`, `-log_view`, ...) passes through.\n\n"
-       "### -linkfem_* options (PETSc options database)\n" +
-       option_table(std::begin(kLinkfemOptions), std::end(kLinkfemOptions)) + "\n";
-  const std::pair<const char*, const char*> usages[] = {
-      {"pack", pack_usage()}, {"sweep", sweep_usage()}, {"calibrate", calibrate_usage()}};
-  for (const auto& [name, text] : usages) s += std::string("### linkfem ") + name + "\n```text\n" + text + "```\n\n";
-  s += "### linkfem --list [--plugin LIB]... [--markdown]\nThe registered materials, elements and analyses with "
-       "their keys; `--markdown` prints this reference.\n";
+  // The same declarations the parsers apply and each command's --help prints.
+  s += "## Command line\n";
+  const std::pair<const char*, CommandText> commands[] = {
+      {"linkfem DECK", deck_command_text()},
+      {"-linkfem_* options (PETSc options database)", describe(linkfem_options_spec())},
+      {"linkfem pack", pack_command_text()},
+      {"linkfem sweep", sweep_command_text()},
+      {"linkfem calibrate", calibrate_command_text()},
+      {"linkfem --list", list_command_text()}};
+  for (const auto& [title, text] : commands) s += std::string("### ") + title + "\n" + text.markdown + "\n";
+  s.pop_back();
   return s;
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <stdexcept>
 
 #include "util/error.hpp"
 
@@ -19,18 +20,28 @@ struct OptionSpec {
   Kind kind;
   double min = 0, max = 0;          // Integer, Real: the closed range allowed
   std::vector<std::string> words;  // Word: the values allowed
+  const char* value;               // the value's placeholder in the reference (Integer, Real)
+  const char* default_text;        // what the reader of the option uses without it
+  const char* doc;
 };
 
 const std::vector<OptionSpec>& specs() {
   static const std::vector<OptionSpec> s = {
+      {"-linkfem_partition", Kind::Word, 0, 0, {"metis", "ptscotch", "contiguous"}, "", "metis",
+       "partitioner of the particles over the ranks (docs/parallel.md)"},
       // The relative diagonal shift of the stabilised preconditioner (linear_solver.hpp):
       // it must stay small against 1 or the preconditioner no longer resembles K.
-      {"-linkfem_stabilization", Kind::Real, 1e-300, 0.1, {}},
-      {"-linkfem_count_modes", Kind::Bool, 0, 0, {}},
-      {"-linkfem_hardware_bound", Kind::Bool, 0, 0, {}},
-      {"-linkfem_sweep_reuse", Kind::Bool, 0, 0, {}},
-      {"-linkfem_partition", Kind::Word, 0, 0, {"metis", "ptscotch", "contiguous"}},
-      {"-linkfem_stop_after_step", Kind::Integer, 1, 2147483647.0, {}},
+      {"-linkfem_stabilization", Kind::Real, 1e-300, 0.1, {}, "EPS", "1e-8",
+       "relative shift ε·S of the preconditioning matrix that keeps the zero-energy modes "
+       "(docs/architecture.md)"},
+      {"-linkfem_count_modes", Kind::Bool, 0, 0, {}, "", "true up to 3 000 DOFs",
+       "count the zero-energy modes (a sparse factorisation) in a homogenization"},
+      {"-linkfem_hardware_bound", Kind::Bool, 0, 0, {}, "", "false",
+       "a homogenization measures the memory bandwidth and one SpMV and reports its phases in those units"},
+      {"-linkfem_sweep_reuse", Kind::Bool, 0, 0, {}, "", "true",
+       "a sweep keeps the link graph, matrices and solver set-up of a (packing, I_R) for all k_S/k_N"},
+      {"-linkfem_stop_after_step", Kind::Integer, 1, 2147483647.0, {}, "K", "never",
+       "end a quasistatic run after step K's outputs and checkpoint, as an interruption would (tests)"},
   };
   return s;
 }
@@ -51,6 +62,26 @@ std::string range_text(const OptionSpec& o) {
   };
   return o.kind == Kind::Integer ? "an integer in [" + num(o.min) + ", " + num(o.max) + "]"
                                  : "a number in (0, " + num(o.max) + "]";
+}
+
+/// The values an option accepts, as the reference's value column shows them.
+std::string value_text(const OptionSpec& o) {
+  switch (o.kind) {
+    case Kind::Bool:
+      return "true|false";
+    case Kind::Word: {
+      std::string w;
+      for (const auto& v : o.words) w += (w.empty() ? "" : "|") + v;
+      return w;
+    }
+    default:
+      return o.value;
+  }
+}
+
+CommandFlag as_flag(const OptionSpec& o) {
+  const bool ranged = o.kind == Kind::Integer || o.kind == Kind::Real;
+  return {o.name, value_text(o), o.default_text, std::string(o.doc) + (ranged ? "; " + range_text(o) : ""), {}};
 }
 
 void check_value(const OptionSpec& o, const std::string& v) {
@@ -82,6 +113,20 @@ void check_value(const OptionSpec& o, const std::string& v) {
 }
 
 }  // namespace
+
+CommandSpec linkfem_options_spec() {
+  CommandSpec spec{"", "linkfem ... -linkfem_NAME VALUE", "LinkFEM's own options in the PETSc options database, "
+                   "given to any command that runs under PETSc (a deck, sweep, calibrate); a misspelt name or a "
+                   "value out of range stops the run before any work.", {}, ""};
+  for (const auto& o : specs()) spec.flags.push_back(as_flag(o));
+  return spec;
+}
+
+std::string linkfem_option_help(const std::string& name) {
+  for (const auto& o : specs())
+    if (o.name == name) return flag_lines({as_flag(o)});
+  throw std::logic_error("no -linkfem_ option " + name);
+}
 
 std::vector<std::string> linkfem_option_names() {
   std::vector<std::string> names;

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <string>
 
+#include "app/command_line.hpp"
 #include "app/commands.hpp"
 #include "app/deck_reference.hpp"
 #include "registry/analysis_registry.hpp"
@@ -13,24 +14,35 @@
 
 namespace linkfem {
 
+namespace {
+
+struct ListCommandLine {
+  bool markdown = false;
+};
+
+CommandSpec list_spec(ListCommandLine& cl) {
+  return {"--list",
+          "linkfem --list [--plugin LIB]... [--markdown]",
+          "The registered materials, elements and analyses with their keys and where each comes from.",
+          {{"--plugin", "LIB", "", "list a plug-in's materials with the built-in ones; repeatable",
+            [](const std::string& v) { find_and_load_plugin(v, "", SourceLoc{}); }},
+           {"--markdown", "", "", "print this reference (docs/deck-reference.md) instead",
+            [&cl](const std::string&) { cl.markdown = true; }}},
+          ""};
+}
+
+}  // namespace
+
 int list_command(int argc, char** argv) {
   // argv[0] is "--list"; the plug-ins named here are listed with the built-ins.
-  bool markdown = false;
+  ListCommandLine cl;
   try {
-    for (int a = 1; a < argc; ++a) {
-      const std::string s = argv[a];
-      if (s == "--markdown") {
-        markdown = true;
-        continue;
-      }
-      if (s != "--plugin" || a + 1 >= argc)
-        throw InputError("linkfem --list accepts only '--plugin LIB' and '--markdown', got '" + s + "'");
-      find_and_load_plugin(argv[++a], "", SourceLoc{});
-    }
+    if (!parse_command_line(list_spec(cl), argc, argv)) return 0;
   } catch (const InputError& e) {
     std::fprintf(stderr, "linkfem: error: %s\n", e.what());
     return 1;
   }
+  const bool markdown = cl.markdown;
   if (markdown) {
     std::fputs(deck_reference_markdown().c_str(), stdout);
     return 0;
@@ -49,6 +61,11 @@ int list_command(int argc, char** argv) {
     std::printf("  %s  - %s\n%s", name.c_str(), f->doc.c_str(), f->params().describe("      ").c_str());
   }
   return 0;
+}
+
+CommandText list_command_text() {
+  ListCommandLine cl;
+  return describe(list_spec(cl));
 }
 
 }  // namespace linkfem

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "app/command_line.hpp"
 #include "app/commands.hpp"
 #include "packing/generator.hpp"
 #include "packing/packing_io.hpp"
@@ -20,22 +21,6 @@
 
 namespace linkfem {
 namespace {
-
-const char* kPackUsage =
-    "usage: linkfem pack --n N --seed S [--radius R] --out FILE [options]\n"
-    "  --n N                 number of particles (>= 16)\n"
-    "  --seed S              random seed (integer >= 0); same seed, same N: same file\n"
-    "  --radius R            particle radius (default 1)\n"
-    "  --out FILE            packing file to write ('# cell C C C', then 'x y z r')\n"
-    "  --polydispersity P    radii uniform in R(1 +- P), 0 <= P <= 0.3 (default 0)\n"
-    "  --overlap-target X    stop at mean overlap/R below X (default 3e-4)\n"
-    "  --max-overlap X       clean-up: largest overlap/R in the file (default 1e-3)\n"
-    "  --phi-start X         packing fraction of the random start (default 0.70)\n"
-    "  --force-tol X         FIRE: rms force / mean contact force at the end (default 1e-3)\n"
-    "  --max-iterations K    FIRE iterations of the final relaxation (default 3000)\n"
-    "  --threads T           threads (default: all; the result does not depend on it)\n"
-    "  --json                print the report as JSON\n"
-    "  --quiet               no progress lines on stderr\n";
 
 double to_double(const std::string& opt, const char* s) {
   char* end = nullptr;
@@ -68,10 +53,9 @@ void check_output_file(const std::string& out) {
   std::remove(tmp.c_str());
 }
 
-/// Bytes per particle at the generator's peak: the peak RSS of `linkfem pack`
-/// grew from 40 MB at N = 2·10⁴ to 67 MB at N = 8·10⁴, ~450 bytes per
-/// particle above the program's own ~31 MB (positions, radii, FIRE's
-/// velocities and forces, the cell and neighbour lists); rounded up.
+/// Bytes per particle at the generator's peak (positions, radii, FIRE's
+/// velocities and forces, the cell and neighbour lists), the measured peak
+/// rounded up (bench/RESULTS.md, "Packing generator: memory").
 constexpr double kPackBytesPerParticle = 500;
 
 /// Refuse a packing that cannot fit in memory before allocating it (a
@@ -88,66 +72,67 @@ void check_memory(std::int64_t n) {
   }
 }
 
+struct PackArgs {
+  GeneratorOptions opt;
+  std::string out;
+  bool json = false, quiet = false, have_n = false, have_seed = false;
+};
+
+CommandSpec pack_spec(PackArgs& a) {
+  const GeneratorOptions d;
+  auto real = [](const char* name, double& x) {
+    return [name, &x](const std::string& v) { x = to_double(name, v.c_str()); };
+  };
+  return {"pack",
+          "linkfem pack --n N --seed S [--radius R] --out FILE [options]",
+          "Make a jammed periodic packing (docs/packing.md): summary on stdout, progress on stderr.",
+          {{"--n", "N", "required", "number of particles (>= 16)",
+            [&a](const std::string& v) { a.opt.n = to_integer("--n", v.c_str()), a.have_n = true; }},
+           {"--seed", "S", "required", "random seed (integer >= 0); same seed, same N: same file",
+            [&a](const std::string& v) {
+              const long long sd = to_integer("--seed", v.c_str());
+              if (sd < 0) throw InputError("pack: --seed must be >= 0");
+              a.opt.seed = static_cast<std::uint64_t>(sd), a.have_seed = true;
+            }},
+           {"--radius", "R", default_number(d.radius), "particle radius (length)", real("--radius", a.opt.radius)},
+           {"--out", "FILE", "required", "packing file to write ('# cell C C C', then 'x y z r')",
+            [&a](const std::string& v) { a.out = v; }},
+           {"--polydispersity", "P", default_number(d.polydispersity), "radii uniform in R(1 +- P), 0 <= P <= 0.3",
+            real("--polydispersity", a.opt.polydispersity)},
+           {"--overlap-target", "X", default_number(d.overlap_target), "stop at mean overlap/R below X",
+            real("--overlap-target", a.opt.overlap_target)},
+           {"--max-overlap", "X", default_number(d.max_overlap), "clean-up: largest overlap/R in the file",
+            real("--max-overlap", a.opt.max_overlap)},
+           {"--phi-start", "X", default_number(d.phi_start), "packing fraction of the random start",
+            real("--phi-start", a.opt.phi_start)},
+           {"--force-tol", "X", default_number(d.force_tol), "FIRE: rms force / mean contact force at the end",
+            real("--force-tol", a.opt.force_tol)},
+           {"--max-iterations", "K", default_number(double(d.max_final_iterations)),
+            "FIRE iterations of the final relaxation (>= 1)",
+            [&a](const std::string& v) {
+              a.opt.max_final_iterations = to_integer("--max-iterations", v.c_str());
+              if (a.opt.max_final_iterations < 1) throw InputError("pack: --max-iterations must be >= 1");
+            }},
+           {"--threads", "T", "all", "threads, 0 to 1024 (0: all); the result does not depend on it",
+            [&a](const std::string& v) {
+              const long long t = to_integer("--threads", v.c_str());
+              if (t < 0 || t > 1024) throw InputError("pack: --threads must be in [0, 1024]");
+              a.opt.threads = static_cast<int>(t);
+            }},
+           {"--json", "", "", "print the report as JSON", [&a](const std::string&) { a.json = true; }},
+           {"--quiet", "", "", "no progress lines on stderr", [&a](const std::string&) { a.quiet = true; }}},
+          ""};
+}
+
 }  // namespace
 
 int pack_command(int argc, char** argv) {
   try {
-    GeneratorOptions opt;
-    std::string out;
-    bool json = false, quiet = false, have_n = false, have_seed = false;
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      if (a == "--help" || a == "-h") {
-        std::fputs(kPackUsage, stdout);
-        return 0;
-      }
-      if (a == "--json") { json = true; continue; }
-      if (a == "--quiet") { quiet = true; continue; }
-      static const char* with_value[] = {"--n", "--seed", "--radius", "--out", "--polydispersity",
-                                         "--overlap-target", "--max-overlap", "--phi-start",
-                                         "--threads", "--force-tol",
-                                         "--max-iterations"};
-      bool known = false;
-      for (const char* w : with_value) known = known || a == w;
-      if (!known) {
-        std::vector<std::string> names(std::begin(with_value), std::end(with_value));
-        names.push_back("--json");
-        names.push_back("--quiet");
-        throw InputError("pack: unknown argument '" + a + "'" + did_you_mean(a, names));
-      }
-      if (i + 1 >= argc) throw InputError("pack: " + a + " needs a value");
-      const char* v = argv[++i];
-      if (a == "--n") {
-        opt.n = to_integer(a, v);
-        have_n = true;
-      } else if (a == "--seed") {
-        const long long sd = to_integer(a, v);
-        if (sd < 0) throw InputError("pack: --seed must be >= 0");
-        opt.seed = static_cast<std::uint64_t>(sd);
-        have_seed = true;
-      } else if (a == "--radius") {
-        opt.radius = to_double(a, v);
-      } else if (a == "--out") {
-        out = v;
-      } else if (a == "--polydispersity") {
-        opt.polydispersity = to_double(a, v);
-      } else if (a == "--overlap-target") {
-        opt.overlap_target = to_double(a, v);
-      } else if (a == "--max-overlap") {
-        opt.max_overlap = to_double(a, v);
-      } else if (a == "--phi-start") {
-        opt.phi_start = to_double(a, v);
-      } else if (a == "--max-iterations") {
-        opt.max_final_iterations = to_integer(a, v);
-        if (opt.max_final_iterations < 1) throw InputError("pack: --max-iterations must be >= 1");
-      } else if (a == "--force-tol") {
-        opt.force_tol = to_double(a, v);
-      } else if (a == "--threads") {
-        const long long t = to_integer(a, v);
-        if (t < 0 || t > 1024) throw InputError("pack: --threads must be in [0, 1024]");
-        opt.threads = static_cast<int>(t);
-      }
-    }
+    PackArgs args;
+    if (!parse_command_line(pack_spec(args), argc, argv)) return 0;
+    GeneratorOptions& opt = args.opt;
+    const std::string& out = args.out;
+    const bool json = args.json, quiet = args.quiet, have_n = args.have_n, have_seed = args.have_seed;
     if (!have_n) throw InputError("pack: --n N is required");
     if (!have_seed) throw InputError("pack: --seed S is required");
     if (out.empty()) throw InputError("pack: --out FILE is required");
@@ -171,6 +156,9 @@ int pack_command(int argc, char** argv) {
   }
 }
 
-const char* pack_usage() { return kPackUsage; }
+CommandText pack_command_text() {
+  PackArgs args;
+  return describe(pack_spec(args));
+}
 
 }  // namespace linkfem

@@ -1,7 +1,7 @@
-// `linkfem DECK [-o OUTDIR] [--plugin LIB]... [--max-input-mb N] [--restart FILE.h5] [--overwrite] [PETSc options]`
+// `linkfem DECK [options] [PETSc options]`: read the deck, claim the output folder, build the
+// model and run its analysis (the flags: deck_spec below).
 #include <petscsys.h>
 
-#include <algorithm>
 #include <cctype>
 #include <cstdio>
 #include <cstring>
@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "app/collective_io.hpp"
+#include "app/command_line.hpp"
 #include "app/commands.hpp"
 #include "app/output_folder.hpp"
 #include "app/petsc_main.hpp"
@@ -37,88 +38,83 @@ struct CommandLine {
   std::string resume_command;        // this command without -o, --restart, --overwrite (shell-quoted)
 };
 
-/// LinkFEM's own options: those with a value, then those without.
-const std::vector<std::string> kValued = {"-o", "--output", "--plugin", "--restart", "--max-input-mb"};
-const std::vector<std::string> kFlags = {"--overwrite"};
-
-/// A word that names an option (a negative number is a value, as PETSc reads it).
-bool is_option(const char* w) {
-  return w[0] == '-' && w[1] != '\0' && !std::isdigit(static_cast<unsigned char>(w[1])) && w[1] != '.';
-}
-
-bool one_of(const std::string& s, const std::vector<std::string>& v) {
-  return std::find(v.begin(), v.end(), s) != v.end();
+/// The deck command's own flags; every other single-dash word goes to PETSc
+/// (-linkfem_* ones are checked in check_linkfem_options). The resume command
+/// repeats what a restart needs again: the deck, --plugin, --max-input-mb and the
+/// PETSc options, but not -o, --restart, --overwrite or -linkfem_stop_after_step
+/// (a restart goes past the step a test stopped at).
+CommandSpec deck_spec(CommandLine& cl) {
+  const CommandLine d;
+  auto resume = [&cl](const std::string& w) { cl.resume_command += " " + shell_quoted(w); };
+  return {"",
+          "linkfem DECK [-o OUTDIR] [--plugin LIB]... [--max-input-mb N] [--restart FILE.h5] [--overwrite] "
+          "[PETSc options]",
+          "Run the analysis a deck describes; the run prints its output folder first.",
+          {{"-o", "OUTDIR", "the deck's `Output dir`", "output folder, relative to the working directory",
+            [&cl](const std::string& v) { cl.output_dir = v; }, "--output"},
+           {"--plugin", "LIB", "",
+            "load a material plug-in (relative to the working directory, then LINKFEM_PLUGIN_PATH, "
+            "':'-separated), before the deck's own Plugin records; repeatable",
+            [&cl, resume](const std::string& v) { cl.plugins.push_back(v), resume("--plugin"), resume(v); }},
+           {"--max-input-mb", "N", default_number(double(d.max_input_bytes >> 20)),
+            "largest deck or packing file read, in MiB",
+            [&cl, resume](const std::string& v) {
+              char* end = nullptr;
+              const double mb = std::strtod(v.c_str(), &end);
+              if (*end || !(mb > 0) || !(mb < 1e12))
+                throw InputError("--max-input-mb expects a positive number, got '" + v + "'");
+              cl.max_input_bytes = size_t(mb * 1024 * 1024);
+              resume("--max-input-mb"), resume(v);
+            }},
+           {"--restart", "FILE.h5", "",
+            "continue a quasistatic run from its checkpoint.h5, in the checkpoint's folder (docs/hdf5.md)",
+            [&cl](const std::string& v) { cl.restart = v; }},
+           {"--overwrite", "", "off",
+            "replace an earlier run's files in the output folder (without it such a folder is refused)",
+            [&cl](const std::string&) { cl.overwrite = true; }}},
+          "Every PETSc option (-ksp_, -pc_, -snes_, -log_view, ...) and LinkFEM's -linkfem_* options\n"
+          "(docs/deck-reference.md) pass through to PETSc's options database.\n",
+          [&cl, resume](const std::string& option, const std::string* value) {
+            const bool repeat = option != "-linkfem_stop_after_step";
+            cl.petsc.push_back(option);
+            if (repeat) resume(option);
+            if (value) {
+              cl.petsc.push_back(*value);
+              if (repeat) resume(*value);
+            }
+          },
+          [&cl, resume](const std::string& word) {
+            if (!cl.deck.empty())
+              throw InputError("unexpected argument '" + word + "' (the deck is '" + cl.deck + "')");
+            cl.deck = word;
+            resume(word);
+          }};
 }
 
 /// The words PETSc gets: argv[0] and every option that is not LinkFEM's own
 /// (with its value), so that PETSc neither reads -o nor reports it unused.
 std::vector<char*> petsc_argv(int argc, char** argv) {
+  CommandLine unused;
+  const CommandSpec spec = deck_spec(unused);
   std::vector<char*> out{argv[0]};
   for (int a = 1; a < argc; ++a) {
     const std::string s = argv[a];
-    if (one_of(s, kValued)) {
-      ++a;
-    } else if (is_option(argv[a]) && s.rfind("--", 0) != 0) {
+    if (const CommandFlag* f = find_flag(spec, s)) {
+      if (!f->value.empty()) ++a;
+    } else if (is_option_word(argv[a]) && s.rfind("--", 0) != 0) {
       out.push_back(argv[a]);
-      if (a + 1 < argc && !is_option(argv[a + 1])) out.push_back(argv[++a]);
+      if (a + 1 < argc && !is_option_word(argv[a + 1])) out.push_back(argv[++a]);
     }
   }
   out.push_back(nullptr);
   return out;
 }
 
-CommandLine parse_command_line(int argc, char** argv) {
+CommandLine read_command_line(int argc, char** argv) {
   CommandLine cl;
   cl.resume_command = shell_quoted(argv[0]);
-  for (int a = 1; a < argc; ++a) {
-    const std::string s = argv[a];
-    auto next = [&]() -> std::string {
-      if (a + 1 >= argc) throw InputError("option " + s + " needs a value");
-      return argv[++a];
-    };
-    auto resume = [&](const std::string& w) { cl.resume_command += " " + shell_quoted(w); };
-    if (s == "-o" || s == "--output") {
-      cl.output_dir = next();
-    } else if (s == "--plugin") {
-      cl.plugins.push_back(next());
-      resume(s), resume(cl.plugins.back());
-    } else if (s == "--restart") {
-      cl.restart = next();
-    } else if (s == "--overwrite") {
-      cl.overwrite = true;
-    } else if (s == "--max-input-mb") {
-      const std::string v = next();
-      char* end = nullptr;
-      const double mb = std::strtod(v.c_str(), &end);
-      if (*end || !(mb > 0) || !(mb < 1e12))
-        throw InputError("--max-input-mb expects a positive number, got '" + v + "'");
-      cl.max_input_bytes = size_t(mb * 1024 * 1024);
-      resume(s), resume(v);
-    } else if (s.rfind("--", 0) == 0) {
-      std::vector<std::string> known = kValued;
-      known.insert(known.end(), kFlags.begin(), kFlags.end());
-      throw InputError("unknown option '" + s + "'" + did_you_mean(s, known) +
-                       " (usage: linkfem DECK [-o OUTDIR] [--plugin LIB]... [--max-input-mb N] [--restart FILE.h5] "
-                       "[--overwrite] [PETSc options])");
-    } else if (is_option(argv[a])) {
-      // a PETSc option (or -linkfem_*, checked in check_linkfem_options), with its value if it has one
-      // (a restart goes past the step a test stopped at, so that option is not repeated)
-      const bool repeat = s != "-linkfem_stop_after_step";
-      cl.petsc.push_back(s);
-      if (repeat) resume(s);
-      if (a + 1 < argc && !is_option(argv[a + 1])) {
-        cl.petsc.push_back(argv[++a]);
-        if (repeat) resume(cl.petsc.back());
-      }
-    } else if (cl.deck.empty()) {
-      cl.deck = s;
-      resume(s);
-    } else {
-      throw InputError("unexpected argument '" + s + "' (the deck is '" + cl.deck + "')");
-    }
-  }
-  if (cl.deck.empty())
-    throw InputError("no deck given (usage: linkfem DECK [-o OUTDIR] [--plugin LIB]... [PETSc options])");
+  parse_command_line(deck_spec(cl), argc, argv);
+  if (cl.deck.empty()) throw InputError("no deck given (usage: " + deck_spec(cl).synopsis + ")");
   return cl;
 }
 
@@ -130,11 +126,11 @@ void report_unused_options(const CommandLine& cl) {
   if (own) return;  // PETSc reports them itself
   std::vector<std::string> left;
   for (size_t a = 0; a < cl.petsc.size(); ++a) {
-    if (!is_option(cl.petsc[a].c_str())) continue;
+    if (!is_option_word(cl.petsc[a].c_str())) continue;
     PetscBool used = PETSC_TRUE;
     PetscOptionsUsed(nullptr, cl.petsc[a].c_str() + 1, &used);
     if (!used) {
-      const bool valued = a + 1 < cl.petsc.size() && !is_option(cl.petsc[a + 1].c_str());
+      const bool valued = a + 1 < cl.petsc.size() && !is_option_word(cl.petsc[a + 1].c_str());
       left.push_back("Option left: name:" + cl.petsc[a] + (valued ? " value: " + cl.petsc[a + 1] : " (no value)"));
     }
   }
@@ -187,7 +183,7 @@ PartitionMethod partition_method_from_options() {
 
 int run(int argc, char** argv, bool root) {
   const double t_start = MPI_Wtime();
-  const CommandLine cl = parse_command_line(argc, argv);
+  const CommandLine cl = read_command_line(argc, argv);
   Deck deck;
   deck.path = cl.deck;
   deck.text = read_file_collective(cl.deck, SourceLoc{}, cl.max_input_bytes, PETSC_COMM_WORLD);
@@ -243,12 +239,21 @@ int run(int argc, char** argv, bool root) {
 }  // namespace
 
 int run_deck_command(int argc, char** argv) {
-  static const char help[] =
-      "linkfem DECK [-o OUTDIR] [--plugin LIB] [--max-input-mb N] [--restart FILE.h5] [--overwrite] [PETSc options]\n";
+  static const std::string help = deck_command_text().help;
+  for (int a = 1; a < argc; ++a)
+    if (std::string(argv[a]) == "--help" || std::string(argv[a]) == "-h") {
+      std::fputs(help.c_str(), stdout);
+      return 0;
+    }
   // PETSc sees only the options that are not LinkFEM's own.
   std::vector<char*> petsc = petsc_argv(argc, argv);
-  return run_under_petsc(int(petsc.size()) - 1, petsc.data(), help,
+  return run_under_petsc(int(petsc.size()) - 1, petsc.data(), help.c_str(),
                          [&](int rank) { return run(argc, argv, rank == 0); });
+}
+
+CommandText deck_command_text() {
+  CommandLine cl;
+  return describe(deck_spec(cl));
 }
 
 }  // namespace linkfem

@@ -9,7 +9,9 @@
 
 #include "analysis/sweep.hpp"
 #include "analysis/sweep_args.hpp"
+#include "app/command_line.hpp"
 #include "app/commands.hpp"
+#include "app/linkfem_options.hpp"
 #include "app/petsc_main.hpp"
 #include "util/error.hpp"
 #include "util/progress_line.hpp"
@@ -18,91 +20,68 @@ namespace linkfem {
 
 namespace {
 
-const char* kSweepUsage =
-    "usage: linkfem sweep --n N1,N2,... --seeds S1,S2,... --ratio R1,... --ksr A1,... --out FILE.csv [options]\n"
-    "  --n LIST          particle counts of the generated packings\n"
-    "  --seeds LIST      generator seeds (e.g. 1,2,3 or 1-5)\n"
-    "  --packings LIST   instead of --n/--seeds: packing files (seed column = 1-based index)\n"
-    "  --ratio LIST      interaction ratios I_R (links where L <= 2 I_R R)\n"
-    "  --ksr LIST        k_S/k_N values\n"
-    "  --kn X            k_N (default 1: stresses and E in units of k_N)\n"
-    "  --radius R        particle radius of generated packings (default 1)\n"
-    "  --out FILE        CSV, one row per run (re-run with the same arguments to resume)\n"
-    "  --cache DIR       keep generated packings here (default: FILE's folder/packings)\n"
-    "  --threads T       packing generator threads (default: all)\n"
-    "  --count-modes     count zero-energy modes in every run (slow; off by default)\n"
-    "  --quiet           no progress lines\n"
-    "  -linkfem_sweep_reuse 0   set up matrices and solver afresh for every k_S/k_N (default 1: reuse)\n"
-    "  PETSc options (-ksp_type, -pc_type, ...) are passed on.\n"
-    "  The same sweep from a deck: 'Analysis sweep' (see inputs/sweep_demo.in).\n";
-
 struct SweepCommandLine {
   SweepOptions opt;
-  bool quiet = false;
+  bool quiet = false, have_cache = false;
 };
+
+CommandSpec sweep_spec(SweepCommandLine& cl) {
+  auto& o = cl.opt;
+  const SweepOptions d;
+  return {"sweep",
+          "linkfem sweep --n N1,N2,... --seeds S1,S2,... --ratio R1,... --ksr A1,... --out FILE.csv [options]",
+          "The micro-macro study: one homogenization per (packing, I_R, k_S/k_N), one CSV row each "
+          "(docs/homogenization.md).",
+          {{"--n", "LIST", "", "particle counts of the generated packings (each >= 16)",
+            [&o](const std::string& v) {
+              o.n = parse_integer_list("--n", v);
+              for (auto n : o.n)
+                if (n < 16) throw InputError("sweep: --n values must be >= 16 (the generator's minimum)");
+            }},
+           {"--seeds", "LIST", "", "generator seeds (e.g. 1,2,3 or 1-5)",
+            [&o](const std::string& v) {
+              for (auto k : parse_integer_list("--seeds", v)) o.seeds.push_back(std::uint64_t(k));
+            }},
+           {"--packings", "LIST", "", "instead of --n/--seeds: packing files (seed column = 1-based index)",
+            [&o](const std::string& v) {
+              for (auto& f : parse_word_list("--packings", v)) o.packing_files.push_back(f);
+            }},
+           {"--ratio", "LIST", "required", "interaction ratios I_R (links where L <= 2 I_R R)",
+            [&o](const std::string& v) { o.ratios = parse_double_list("--ratio", v); }},
+           {"--ksr", "LIST", "required", "k_S/k_N values",
+            [&o](const std::string& v) { o.ksr = parse_double_list("--ksr", v); }},
+           {"--kn", "X", default_number(d.kn), "k_N (stresses and E come out in its unit)",
+            [&o](const std::string& v) { o.kn = parse_double("--kn", v); }},
+           {"--radius", "R", default_number(d.radius), "particle radius of generated packings (> 0)",
+            [&o](const std::string& v) {
+              o.radius = parse_double("--radius", v);
+              if (!(o.radius > 0)) throw InputError("sweep: --radius must be > 0");
+            }},
+           {"--out", "FILE", "required", "CSV, one row per run (re-run with the same arguments to resume)",
+            [&o](const std::string& v) { o.csv = v; }},
+           {"--cache", "DIR", "FILE's folder/packings", "keep generated packings here",
+            [&cl](const std::string& v) { cl.opt.cache_dir = v, cl.have_cache = true; }},
+           {"--threads", "T", "all", "packing generator threads",
+            [&o](const std::string& v) { o.threads = int(parse_integer("--threads", v)); }},
+           {"--count-modes", "", "", "count zero-energy modes in every run (slow)",
+            [&o](const std::string&) { o.count_modes = true; }},
+           {"--quiet", "", "", "no progress lines", [&cl](const std::string&) { cl.quiet = true; }}},
+          linkfem_option_help("-linkfem_sweep_reuse") +
+              "PETSc options (-ksp_type, -pc_type, ...) are passed on.\n"
+              "The same sweep from a deck: 'Analysis sweep' (see inputs/sweep_demo.in).\n",
+          [](const std::string&, const std::string*) {}};  // read by PETSc from its options database
+}
 
 SweepCommandLine parse(int argc, char** argv) {
   SweepCommandLine cl;
   auto& o = cl.opt;
-  bool have_cache = false;
-  const std::vector<std::string> names = {"--n", "--seeds", "--packings", "--ratio", "--ksr", "--kn", "--radius",
-                                          "--out", "--cache", "--threads", "--count-modes", "--quiet"};
-  for (int a = 1; a < argc; ++a) {
-    const std::string s = argv[a];
-    if (s == "--count-modes") { o.count_modes = true; continue; }
-    if (s == "--quiet") { cl.quiet = true; continue; }
-    if (s.rfind("--", 0) != 0) {
-      if (s.size() > 1 && s[0] == '-') {  // a PETSc option (and its value, if any)
-        if (a + 1 < argc && argv[a + 1][0] != '-') ++a;
-        continue;
-      }
-      throw InputError("sweep: unexpected argument '" + s + "'");
-    }
-    bool known = false;
-    for (const auto& n : names) known = known || n == s;
-    if (!known) throw InputError("sweep: unknown option '" + s + "'" + did_you_mean(s, names));
-    if (a + 1 >= argc) throw InputError("sweep: " + s + " needs a value");
-    const std::string v = argv[++a];
-    if (s == "--n") {
-      o.n = parse_integer_list(s, v);
-      for (auto n : o.n)
-        if (n < 16) throw InputError("sweep: --n values must be >= 16 (the generator's minimum)");
-    } else if (s == "--seeds") {
-      for (auto k : parse_integer_list(s, v)) o.seeds.push_back(std::uint64_t(k));
-    } else if (s == "--packings") {
-      std::string item;
-      for (size_t p = 0; p <= v.size(); ++p) {
-        if (p == v.size() || v[p] == ',') {
-          if (!item.empty()) o.packing_files.push_back(item);
-          item.clear();
-        } else {
-          item += v[p];
-        }
-      }
-    } else if (s == "--ratio") {
-      o.ratios = parse_double_list(s, v);
-    } else if (s == "--ksr") {
-      o.ksr = parse_double_list(s, v);
-    } else if (s == "--kn") {
-      o.kn = parse_double(s, v);
-    } else if (s == "--radius") {
-      o.radius = parse_double(s, v);
-      if (!(o.radius > 0)) throw InputError("sweep: --radius must be > 0");
-    } else if (s == "--out") {
-      o.csv = v;
-    } else if (s == "--cache") {
-      o.cache_dir = v;
-      have_cache = true;
-    } else if (s == "--threads") {
-      o.threads = int(parse_integer(s, v));
-    }
-  }
+  parse_command_line(sweep_spec(cl), argc, argv);
   if (o.csv.empty()) throw InputError("sweep: --out FILE.csv is required");
   if (o.packing_files.empty() && (o.n.empty() || o.seeds.empty()))
     throw InputError("sweep: give --n and --seeds (or --packings)");
   if (o.ratios.empty()) throw InputError("sweep: --ratio LIST is required");
   if (o.ksr.empty()) throw InputError("sweep: --ksr LIST is required");
-  if (!have_cache) o.cache_dir = default_cache_dir(o.csv);
+  if (!cl.have_cache) o.cache_dir = default_cache_dir(o.csv);
   return cl;
 }
 
@@ -112,7 +91,7 @@ int sweep_command(int argc, char** argv) {
   static const char help[] = "linkfem sweep (see --help)\n";
   for (int a = 1; a < argc; ++a)
     if (std::string(argv[a]) == "--help" || std::string(argv[a]) == "-h") {
-      std::fputs(kSweepUsage, stdout);
+      std::fputs(sweep_command_text().help.c_str(), stdout);
       return 0;
     }
   return run_under_petsc(argc, argv, help, [&](int rank) {
@@ -127,6 +106,9 @@ int sweep_command(int argc, char** argv) {
   });
 }
 
-const char* sweep_usage() { return kSweepUsage; }
+CommandText sweep_command_text() {
+  SweepCommandLine cl;
+  return describe(sweep_spec(cl));
+}
 
 }  // namespace linkfem

@@ -1,9 +1,10 @@
 #!/usr/bin/python3
 """docs/deck-reference.md is what `linkfem --list --markdown` prints, every
-real-valued key in it has a unit, and the
-options it lists are the ones the sources read: every "-linkfem_*" name in src/,
-every flag the deck command and the pack, sweep and calibrate parsers compare
-against (a "--flag" literal in their sources) appears in the reference.
+real-valued key in it has a unit, and the options it lists are the ones the
+sources read: every "-linkfem_*" name in src/ and every "--flag" literal of the
+deck, pack, sweep, calibrate and --list parsers (their declared tables, and any
+flag compared outside them) appears in the reference; each command's --help
+lists the flags of its section.
 usage: check_reference.py LINKFEM SOURCE_DIR"""
 import difflib
 import glob
@@ -45,16 +46,24 @@ for opt in sorted(literals(r'"(-linkfem_[a-z_]+)"', src)):
     if "`" + opt + "`" not in section("-linkfem_* options"):
         failures.append(f"{opt} is read in src/ but not listed under '-linkfem_* options'")
 flag = r'"(--?[A-Za-z][A-Za-z-]*)"'
-for name, files in [("linkfem DECK", ["src/app/run_deck.cpp"]),
-                    ("linkfem pack", ["src/app/pack_command.cpp"]),
-                    ("linkfem sweep", ["src/app/sweep_command.cpp"]),
-                    ("linkfem calibrate", ["src/app/calibrate_command.cpp"])]:
+for name, files, help_args in [("linkfem DECK", ["src/app/run_deck.cpp"], ["deck.in", "--help"]),
+                               ("linkfem pack", ["src/app/pack_command.cpp"], ["pack", "--help"]),
+                               ("linkfem sweep", ["src/app/sweep_command.cpp"], ["sweep", "--help"]),
+                               ("linkfem calibrate", ["src/app/calibrate_command.cpp"], ["calibrate", "--help"]),
+                               ("linkfem --list", ["src/app/list_command.cpp"], ["--list", "--help"])]:
     text = section(name)
     if not text:
         failures.append(f"no section '{name}' in the reference")
     for f in sorted(literals(flag, files) - {"--help", "-h", "-"}):
         if not re.search(r"(^|[\s`,])" + re.escape(f) + r"([\s`,]|$)", text, re.M):
             failures.append(f"{f} is parsed in {files[0]} but not in the reference's '{name}' section")
+    helped = subprocess.run([exe, *help_args], capture_output=True, text=True, timeout=30)
+    listed = re.findall(r"^\| `(--?[A-Za-z][A-Za-z-]*)`", text, re.M)
+    if helped.returncode != 0 or not listed:
+        failures.append(f"'linkfem {' '.join(help_args)}' exits {helped.returncode}, section lists {len(listed)} flags")
+    for f in listed:
+        if not re.search(r"^  " + re.escape(f) + r"[ ,]", helped.stdout, re.M):
+            failures.append(f"{f} is in the reference's '{name}' section but not in 'linkfem {' '.join(help_args)}'")
 for f in failures:
     print("FAILED", f)
 print(f"{len(failures)} failures")

@@ -69,7 +69,7 @@ with open(a, "rb") as fa, open(b, "rb") as fb:
 for args, msg in ((["--n", "abc", "--seed", "1", "--out", b], "expects an integer"),
                   (["--n", "200", "--seed", "1"], "--out FILE is required"),
                   (["--n", "200", "--seed", "1", "--out", b, "--radius", "-1"], "radius must be positive"),
-                  (["--n", "200", "--seed", "1", "--out", b, "--sed", "2"], "unknown argument '--sed'")):
+                  (["--n", "200", "--seed", "1", "--out", b, "--sed", "2"], "unknown option '--sed' (did you mean '--seed'?)")):
     bad = subprocess.run([exe, "pack", *args], capture_output=True, text=True, timeout=30)
     check(bad.returncode == 1 and msg in bad.stderr, "bad arguments %s: exit 1 and '%s'" % (args, msg))
 
