@@ -12,9 +12,9 @@ namespace linkfem {
 struct FireOptions {
   double dt0 = 0.05;          ///< first time step (units √(m/k) with σ ≈ 1)
   double dt_max = 0.4;        ///< largest step; below the 2/√λ_max stability limit of a dense packing
-  // Mixing and delay as recommended for FIRE 2.0 by Guénolé et al. (2020);
-  // against the original 0.1 and 5 they took about 12 % fewer steps to the
-  // same tolerances here (N = 1e4, three seeds).
+  // Mixing and delay as recommended for FIRE 2.0 by Guénolé et al. (2020): fewer
+  // steps to the same tolerances than the original 0.1 and 5 (bench/RESULTS.md,
+  // "Packing generator: memory and FIRE parameters").
   double alpha0 = 0.25;       ///< initial mixing
   double f_inc = 1.1, f_dec = 0.5, f_alpha = 0.99;
   int n_delay = 20;           ///< downhill steps before dt may grow
@@ -38,7 +38,7 @@ struct FireOptions {
   /// Called every `report_every` iterations (progress; a multiple of
   /// check_every, the steps that have the pair sums), may be empty. The
   /// generator's callback prints only every few seconds; asking often keeps
-  /// that true at N = 1e6, where 500 steps take over a minute.
+  /// that true at N = 1e6, where a step takes ~0.1 s.
   std::function<void(std::int64_t, const ForceSums&)> on_report;
   std::int64_t report_every = 10;
 };

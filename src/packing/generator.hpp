@@ -24,10 +24,9 @@ struct GeneratorOptions {
   double max_overlap = 1e-3;      ///< clean-up: largest overlap / R left in the written packing
   /// The final relaxation: FIRE to an rms force below force_tol times the
   /// mean contact force, in at most max_final_iterations steps. The stages on
-  /// the way stop at 1e-2. Near jamming FIRE gains slowly (at N = 1e4, 20 000
-  /// steps took the residual from 1e-2 only to 3.6e-3), while φ and z hardly
-  /// move (z of the non-rattlers within ±0.03 from 2 000 to 20 000 steps), so
-  /// the default bounds the cost; the report gives the residual reached.
+  /// the way stop at 1e-2. Near jamming FIRE gains slowly while φ and z hardly
+  /// move (docs/packing.md), so the default bounds the cost; the report gives
+  /// the residual reached.
   double force_tol = 1e-3;
   std::int64_t max_final_iterations = 3000;
   int threads = 0;                ///< 0: all hardware threads (results do not depend on it)
