@@ -6,8 +6,10 @@ and along the normal of the main crack plane (scripts/crack_planes.py; where
 it finds none, the mean normal of the broken facets), with the cell outline.
 Facets are folded into the cell (each by the period that brings its centre
 inside), so a crack crossing the boundary reads as one surface.
-usage: plot_crack.py OUTDIR/results.h5 [--step K] [--out PNG] [--omega W]
+usage: plot_crack.py OUTDIR/results.h5 [--step K] [--out PNG] [--omega W] [--dpi D] [--colours N]
 --out: default OUTDIR/crack.png (step K > 0 given: crack_NNNNNN.png).
+--dpi: pixels per inch of the 12 x 10 inch picture (default 100: 1200 x 1000).
+--colours: a palette PNG of N colours (a third of the size, for documents).
 Facets count as broken where the file's per-step `broken` flag is set (or,
 with --omega, where the damage exceeds W)."""
 import argparse
@@ -111,7 +113,7 @@ def draw(ax, poly, opening, cell, d, title, norm, cmap):
     ax.set_title(title, fontsize=10)
 
 
-def plot(path, step=None, out=None, omega=None):
+def plot(path, step=None, out=None, omega=None, dpi=DPI, colours=None):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -122,7 +124,7 @@ def plot(path, step=None, out=None, omega=None):
     n, label = crack_normal(links, cell, poly)
     top = float(opening.max()) if len(opening) and opening.max() > 0 else 1.0
     norm, cmap = Normalize(0.0, top), plt.get_cmap(CMAP)
-    fig, axes = plt.subplots(2, 2, figsize=(WIDTH, HEIGHT), dpi=DPI)
+    fig, axes = plt.subplots(2, 2, figsize=(WIDTH, HEIGHT), dpi=dpi)
     views = [((1, 0, 0), "along x"), ((0, 1, 0), "along y"), ((0, 0, 1), "along z"), (n, "along the " + label)]
     for ax, (d, t) in zip(axes.flat, views):
         draw(ax, poly, opening, cell, d, t, norm, cmap)
@@ -137,8 +139,12 @@ def plot(path, step=None, out=None, omega=None):
     if out is None:
         base = os.path.dirname(os.path.abspath(path))
         out = os.path.join(base, "crack.png" if asked is None else f"crack_{step:06d}.png")
-    fig.savefig(out, dpi=DPI)
+    fig.savefig(out, dpi=dpi)
     plt.close(fig)
+    if colours:
+        from PIL import Image  # python3-pil, matplotlib's own image library
+        with Image.open(out) as im:
+            im.convert("RGB").quantize(colors=colours, method=Image.Quantize.MEDIANCUT).save(out, optimize=True)
     return out, len(poly)
 
 
@@ -148,9 +154,11 @@ def main(argv=None):
     ap.add_argument("--step", type=int, help="step (default: the last)")
     ap.add_argument("--out", help="PNG to write (default: beside the results file)")
     ap.add_argument("--omega", type=float, help="damage above which a facet counts as broken (default: the material's flag)")
+    ap.add_argument("--dpi", type=float, default=DPI, help=f"pixels per inch (default {DPI}: 1200 x 1000 pixels)")
+    ap.add_argument("--colours", type=int, help="write a palette PNG of this many colours (smaller)")
     o = ap.parse_args(argv)
     try:
-        out, k = plot(o.results, o.step, o.out, o.omega)
+        out, k = plot(o.results, o.step, o.out, o.omega, o.dpi, o.colours)
     except (OSError, KeyError) as e:
         sys.exit(f"plot_crack.py: {o.results}: {e}")
     print(f"{out}: {k} broken facets")

@@ -138,7 +138,8 @@ def main():
             d = os.path.join(a.out, f"{mode}_{ang:g}")
             try:  # the broken facets folded into the cell, coloured by opening (scripts/plot_crack.py)
                 plot_crack.plot(crack_planes.run_results(d),
-                                out=os.path.join(a.figures, f"rotation_damage_{mode}_{ang:g}{a.suffix}.png"))
+                                out=os.path.join(a.figures, f"rotation_damage_{mode}_{ang:g}{a.suffix}.png"),
+                                dpi=80, colours=128)  # 960 x 800, ~60 kB
             except (OSError, KeyError):
                 continue
     with open(os.path.join(a.out, "summary.json"), "w") as f:
