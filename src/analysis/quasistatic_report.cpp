@@ -63,9 +63,11 @@ void QuasiStaticReport::step(const StepResult& r, double peak) {
   summarise("step " + std::to_string(r.step));
   last_step_ = r.step;
   if (r.segment != segment_) {  // a new segment starts where the last one ended (approximately: its first step)
+    // A restart may begin inside a segment; the first one starts unstrained.
+    const bool first = r.segment == 1;
     segment_ = r.segment;
-    start_ = r.E_load - r.increment;
-    start_all_ = r.E;
+    start_ = first ? 0.0 : r.E_load - r.increment;
+    start_all_ = first ? Vec6::Zero() : r.E;
   }
   // How far the segment has come: the driven strain between its start and target.
   double f = 0;
@@ -84,8 +86,11 @@ void QuasiStaticReport::step(const StepResult& r, double peak) {
                 std::abs(r.S_load) < peak ? " (past it)" : "", r.snes_its, r.ksp_its, clock_time(t).c_str());
   std::string text = buf;
   // The remaining time if the rest goes as the start did: an upper bound when
-  // the run stops at separation before the target.
-  if (whole > 0.01 && whole < 1) text += ", ETA " + clock_time(t * (1 - whole) / whole);
+  // the run stops at separation before the target. From where this process
+  // began (a restart's start), since t counts only its own time.
+  if (whole_start_ < 0) whole_start_ = r.step == 1 ? 0.0 : whole;
+  const double done = whole - whole_start_;
+  if (done > 0.01 && whole < 1) text += ", ETA " + clock_time(t * (1 - whole) / done);
   progress_.update(text);
 }
 

@@ -45,6 +45,7 @@ class QuasiStaticReport {
   int segment_ = -1;                  ///< of the last step seen
   double start_ = 0;                  ///< driven value at that segment's start
   Vec6 start_all_ = Vec6::Zero();
+  double whole_start_ = -1;           ///< fraction of the load done at this process's first step
 };
 
 }  // namespace linkfem

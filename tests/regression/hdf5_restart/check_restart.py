@@ -138,6 +138,12 @@ worst, where = same_rows(rows(os.path.join(stop, "steps.csv")), full)
 peak_line = [next(l for l in log.splitlines() if l.startswith("peak:")) for log in (full_log, restart_log)]
 ok &= check("summary after the restart = full run's", peak_line[0] == peak_line[1], f"'{peak_line[1]}'")
 ok &= check("stop, restart, kill, restart = full run", worst <= 1e-10, f"max rel diff {worst:.1e} {where}")
+# The progress line counts the strain from the unloaded cell, not from where
+# the restart began: its last state reads as the full run's.
+progress = [[l.split(", its")[0] for l in log.splitlines() if l.startswith(f"step {n}: strain")][-1:]
+            for log in (full_log, restart_log)]
+ok &= check("progress after the restart = full run's", progress[0] and progress[0] == progress[1],
+            f"'{progress[1][0] if progress[1] else None}'")
 with h5py.File(os.path.join(stop, "results.h5"), "r") as f:
     dS = np.abs(f["macro/S"][:] - S).max() / np.abs(S).max() if f["macro/S"].shape == S.shape else float("inf")
     ok &= check("results.h5 of the restarted runs", int(f.attrs["last_step"]) == n and dS < 1e-11, f"rel {dS:.1e}")
