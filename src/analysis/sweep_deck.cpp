@@ -15,7 +15,32 @@ namespace linkfem {
 
 namespace {
 
-const std::vector<std::string> kListKeys = {"n", "seeds", "packings", "ratio", "ksr"};
+/// The keys of Sweep records: the parser accepts these, the reference lists them.
+struct ListKey {
+  const char* name;
+  const char* values;  ///< what its values must be (checked where they are read)
+  const char* doc;
+};
+const ListKey kListKeys[] = {
+    {"n", "integers >= 16", "particle counts of generated packings (with `seeds`)"},
+    {"seeds", "integers >= 0", "generator seeds"},
+    {"packings", "quoted paths", "packing files instead of n and seeds, relative to the deck"},
+    {"ratio", "numbers >= 1", "interaction ratios I_R"},
+    {"ksr", "numbers >= 0", "k_S/k_N values"}};
+
+std::vector<std::string> list_key_names() {
+  std::vector<std::string> names;
+  for (const auto& k : kListKeys) names.push_back(k.name);
+  return names;
+}
+
+/// "n, seeds, packings, ratio or ksr".
+std::string list_keys_text() {
+  const auto names = list_key_names();
+  std::string s;
+  for (size_t i = 0; i < names.size(); ++i) s += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
+  return s;
+}
 
 /// "number 1.5", "word 'x'", "string \"a.txt\"": what a message says was found.
 std::string found(const Token& t) {
@@ -50,17 +75,15 @@ std::map<std::string, List> read_lists(const std::vector<Record>& records) {
   std::map<std::string, List> lists;
   for (const Record& rec : records) {
     if (rec.args.empty())
-      fail(rec.loc(),
-           "expected a key and its values, e.g. 'Sweep ratio 1.05 1.3' (keys: n, seeds, packings, "
-           "ratio, ksr)");
+      fail(rec.loc(), "expected a key and its values, e.g. 'Sweep ratio 1.05 1.3' (keys: " + list_keys_text() + ")");
     size_t p = 0;
     while (p < rec.args.size()) {
       const Token& key = rec.args[p++];
-      if (key.kind != Token::Kind::Word)
-        fail(key.loc, "expected a key (n, seeds, packings, ratio or ksr), got " + found(key));
-      if (std::find(kListKeys.begin(), kListKeys.end(), key.text) == kListKeys.end())
-        fail(key.loc, "unknown key '" + key.text + "'" + did_you_mean(key.text, kListKeys) +
-                          " (keys: n, seeds, packings, ratio, ksr)");
+      if (key.kind != Token::Kind::Word) fail(key.loc, "expected a key (" + list_keys_text() + "), got " + found(key));
+      const auto names = list_key_names();
+      if (std::find(names.begin(), names.end(), key.text) == names.end())
+        fail(key.loc, "unknown key '" + key.text + "'" + did_you_mean(key.text, names) + " (keys: " +
+                          list_keys_text() + ")");
       if (auto it = lists.find(key.text); it != lists.end())
         fail(key.loc, "key '" + key.text + "' given twice (first at " + it->second.key.str() + ")");
       List& l = lists[key.text];
@@ -101,11 +124,7 @@ std::vector<RecordDoc> sweep_record_docs() {
   d.form = "Sweep KEY VALUE... [KEY VALUE...]";
   d.doc = "The lists of an `Analysis sweep`: one homogenization per combination, one CSV row each. Each key "
           "once per deck, in any Sweep record.";
-  d.extra_keys = {{"n", "integers", "particle counts of generated packings (with `seeds`)"},
-                  {"seeds", "integers >= 0", "generator seeds"},
-                  {"packings", "quoted paths", "packing files instead of n and seeds, relative to the deck"},
-                  {"ratio", "numbers >= 1", "interaction ratios I_R"},
-                  {"ksr", "numbers >= 0", "k_S/k_N values"}};
+  for (const auto& k : kListKeys) d.extra_keys.push_back({k.name, k.values, k.doc});
   return {d};
 }
 LINKFEM_REGISTER_RECORD_DOCS(sweep, sweep_record_docs);
