@@ -1,5 +1,7 @@
 #include "registry/material_registry.hpp"
 
+#include "registry/plugin_material.hpp"
+
 namespace linkfem {
 
 MaterialRegistry& MaterialRegistry::instance() {
@@ -8,13 +10,16 @@ MaterialRegistry& MaterialRegistry::instance() {
 }
 
 std::unique_ptr<LinkMaterial> MaterialFactory::create(const ParamValues& v, int id, const SourceLoc& where) const {
-  auto failed = [&](const std::string& what) {
-    return InputError(where, "Material " + std::to_string(id) + " (" + name +
-                                 (origin == "built-in" ? std::string() : ", from plug-in '" + origin + "'") +
-                                 "): its constructor failed: " + what);
-  };
+  const bool builtin = origin == "built-in";
+  const std::string who = "Material " + std::to_string(id) + " (" + name +
+                          (builtin ? std::string() : ", from plug-in '" + origin + "'") + ")";
+  auto failed = [&](const std::string& what) { return InputError(where, who + ": its constructor failed: " + what); };
   try {
-    return make(v);
+    std::unique_ptr<LinkMaterial> m = make(v);
+    if (builtin) return m;
+    // What the plug-in throws later (in evaluate() inside a Newton iteration)
+    // names this record too.
+    return std::make_unique<PluginMaterial>(std::move(m), where.str() + ": " + who);
   } catch (const InputError&) {
     throw;  // already names the record and the key
   } catch (const std::exception& e) {

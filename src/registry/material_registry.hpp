@@ -25,6 +25,8 @@ struct MaterialFactory {
   /// make(v) for the deck's Material `id` at `where`: a constructor that
   /// throws something other than an InputError (a plug-in's std::runtime_error)
   /// becomes an InputError naming the record, the material and its plug-in.
+  /// A plug-in's material comes wrapped in a PluginMaterial, so that what it
+  /// throws later names the same three.
   std::unique_ptr<LinkMaterial> create(const ParamValues& v, int id, const SourceLoc& where) const;
 
   template <class M>

@@ -207,6 +207,54 @@ TEST(PluginLoader, ExampleTangentIsTheDerivativeOfItsStress) {
   }
 }
 
+const char* kBrittle = "Material 1 BrittleLink kn 1 ks 0.25 eps0 1e-4 epsf 2e-4";
+
+TEST(PluginLoader, BrittleLinkTangentIsTheDerivativeOfItsStress) {
+  load_plugin(plugin("brittle_link"), kWhere);
+  const auto m = material(kBrittle);
+  // Softening in tension with shear, softening in shear under compression,
+  // elastic inside the damaged surface, and crack closure.
+  for (auto [committed_eps, eps] : std::vector<std::pair<Vec3, Vec3>>{{{0, 0, 0}, {3e-4, 1e-4, -2e-4}},
+                                                                      {{0, 0, 0}, {-1e-4, 4e-4, 1e-4}},
+                                                                      {{3e-4, 0, 0}, {1e-4, 1e-4, 0}},
+                                                                      {{3e-4, 0, 0}, {-1e-4, 1e-4, 0}}}) {
+    test::MaterialPoint pt(*m);
+    pt.step(committed_eps);
+    ASSERT_TRUE(pt.evaluate(eps, TangentKind::Consistent));
+    const Mat3 fd = pt.fd_tangent(eps, 1e-10);
+    EXPECT_LE((pt.tangent() - fd).norm(), 1e-5 * pt.tangent().norm()) << eps.transpose();
+    EXPECT_LE((pt.tangent() - pt.tangent().transpose()).norm(), 1e-14 * pt.tangent().norm());
+  }
+}
+
+TEST(PluginLoader, BrittleLinkDissipatesWhatItsHistorySays) {
+  // Work done on the link along a radial path (tension and shear together) to
+  // near-total damage, less the energy it still stores, against its
+  // dissipation(): the closed form of the integral of 1/2 k_N kappa^2 d omega.
+  load_plugin(plugin("brittle_link"), kWhere);
+  const auto m = material(kBrittle);
+  test::MaterialPoint pt(*m);
+  const Vec3 dir(1.0, 0.6, -0.3);
+  const int n = 200000;
+  const double emax = 3e-3;
+  double work = 0;
+  Vec3 sigma_prev = Vec3::Zero();
+  for (int i = 1; i <= n; ++i) {
+    const Vec3 eps = (emax * i / n) * dir;
+    const Vec3 sigma = pt.step(eps);
+    work += 0.5 * (sigma + sigma_prev).dot(dir) * emax / n;  // trapezoid of sigma . d eps
+    sigma_prev = sigma;
+  }
+  const Vec3 eps_end = emax * dir;
+  const double stored = 0.5 * sigma_prev.dot(eps_end);
+  const double dissipated = m->dissipation(pt.committed().data());
+  EXPECT_GT(m->damage(pt.committed().data()), 0.99);
+  EXPECT_TRUE(m->broken(pt.committed().data()));
+  EXPECT_NEAR(work - stored, dissipated, 1e-8 * dissipated);
+  // Fully broken, it has dissipated k_N eps0 (eps0/2 + epsf) per link volume.
+  EXPECT_NEAR(dissipated, 1e-4 * (0.5e-4 + 2e-4), 0.01 * 1e-4 * (0.5e-4 + 2e-4));
+}
+
 TEST(PluginLoader, DeckPluginRecordIsLoadedBeforeMaterialsRelativeToTheDeck) {
   const fs::path dir = fs::temp_directory_path() / ("linkfem_plugin_deck_" + std::to_string(::getpid()));
   fs::create_directories(dir);

@@ -14,7 +14,12 @@ Checks (each can fail):
     c. quantitatively, on a simple cubic cell where every link's state is known in
        closed form: the plateau shear stress is g (c0 + mu k_N e), g = A/L^2, so
        d tau / d |S_xx| = mu exactly (see the comment at 3c);
- 4. the walk-through of docs/writing-a-material.md builds and runs as written.
+ 4. the walk-through of docs/writing-a-material.md is examples/plugins/brittle_link,
+    builds as written, and its deck (BrittleLink, a damage law whose history
+    names no built-in uses, uniaxial tension of the N = 100 cell) runs to
+    separation: damaged-link count growing, dissipation control after the peak,
+    exit 0 below 2 % of the peak; its elastic slope equals the homogenized E_z
+    and w_links the sum of the law's dissipation over the links (see 4 below).
 usage: run_example.py BUILD_DIR SOURCE_DIR WORK_DIR CMAKE
 """
 import csv
@@ -22,6 +27,8 @@ import os
 import shutil
 import subprocess
 import sys
+
+import numpy as np
 
 build_dir, source_dir, work, cmake = sys.argv[1:5]
 shutil.rmtree(work, ignore_errors=True)
@@ -56,43 +63,87 @@ if b"liblinkfem.so" not in data or len(data) > 2_000_000:
 
 packing = os.path.join(source_dir, "tests/data/yade_N100_s1.txt")
 
-# 4. The walk-through in docs/writing-a-material.md, as written: its first
-#    cmake, cpp and deck code blocks become a project that must build, list
-#    and run (so the document cannot drift from the code).
-doc = open(os.path.join(source_dir, "docs/writing-a-material.md")).read()
-blocks = {}
-for part in doc.split("```")[1::2]:
-    lang, _, body = part.partition("\n")
-    blocks.setdefault({"": "deck", "text": "deck"}.get(lang.strip(), lang.strip()), body)
-brittle = os.path.join(work, "brittle")
-os.makedirs(brittle)
-with open(os.path.join(brittle, "CMakeLists.txt"), "w") as f:
-    f.write(blocks["cmake"])
-with open(os.path.join(brittle, "brittle.cpp"), "w") as f:
-    f.write(blocks["cpp"])
-with open(os.path.join(brittle, "brittle.in"), "w") as f:
-    f.write(blocks["deck"].replace("/path/to/linkfem/tests/data/yade_N100_s1.txt", packing))
-run([cmake, "-S", brittle, "-B", os.path.join(brittle, "build"), "-DCMAKE_PREFIX_PATH=" + prefix,
-     "-DCMAKE_BUILD_TYPE=Release"])
-run([cmake, "--build", os.path.join(brittle, "build")])
-if "BrittleLink  [" not in run([exe, "--list", "--plugin", os.path.join(brittle, "build/libbrittle.so")]):
-    failures.append("the walk-through's BrittleLink is not listed")
-run([exe, "brittle.in"], cwd=brittle)
-with open(os.path.join(brittle, "out/brittle/steps.csv")) as f:
-    rows = list(csv.DictReader(f))
-# Links break from eps_t = 1e-4 on: by the end the cell carries clearly less
-# than the straight line through its first (elastic) step.
-s = [float(r["S_xx"]) for r in rows]
-e = [float(r["E_xx"]) for r in rows]
-if not (s[0] > 0 and s[-1] < 0.8 * s[0] / e[0] * e[-1]):
-    failures.append("the walk-through deck shows no breaking links (first %.3e, end %.3e)" % (s[0], s[-1]))
-
-
 def number(text):
     try:
         return float(text)
     except ValueError:  # a word column (e.g. the control mode)
         return text
+
+
+# 4. The walk-through of docs/writing-a-material.md: its cmake and cpp blocks
+#    are examples/plugins/brittle_link (compared here, so neither drifts from
+#    the other), built out of tree as the page says, and its deck run: uniaxial
+#    tension of the N = 100 cell to separation under integration implicit.
+#    BrittleLink's history is "kappa_eq", a name no built-in material uses, so
+#    what is checked comes through LinkMaterial's damage()/broken()/
+#    dissipation() queries, never through history names.
+sys.path.insert(0, os.path.join(source_dir, "tests/regression/qs_common"))
+from qs_tools import homogenized_D, links_damage_dissipation  # noqa: E402
+
+doc = open(os.path.join(source_dir, "docs/writing-a-material.md")).read()
+blocks = {}
+for part in doc.split("```")[1::2]:
+    lang, _, body = part.partition("\n")
+    blocks.setdefault({"": "deck", "text": "deck"}.get(lang.strip(), lang.strip()), body)
+example = os.path.join(source_dir, "examples/plugins/brittle_link")
+for lang, name in (("cmake", "CMakeLists.txt"), ("cpp", "brittle_link.cpp")):
+    if blocks.get(lang) != open(os.path.join(example, name)).read():
+        failures.append("the guide's %s block is not examples/plugins/brittle_link/%s" % (lang, name))
+brittle = os.path.join(work, "brittle_link")
+shutil.copytree(example, brittle)
+with open(os.path.join(brittle, "tension.in"), "w") as f:
+    f.write(blocks["deck"].replace("/path/to/linkfem/tests/data/yade_N100_s1.txt", packing))
+run([cmake, "-S", brittle, "-B", os.path.join(brittle, "build"), "-DCMAKE_PREFIX_PATH=" + prefix,
+     "-DCMAKE_BUILD_TYPE=Release"])
+run([cmake, "--build", os.path.join(brittle, "build")])
+brittle_lib = os.path.realpath(os.path.join(brittle, "build/libbrittle_link.so"))
+if "BrittleLink  [" + brittle_lib + "]" not in run([exe, "--list", "--plugin", brittle_lib]):
+    failures.append("the walk-through's BrittleLink is not listed with its path")
+stdout = run([exe, "tension.in", "-o", os.path.join(brittle, "run/qs")], cwd=brittle)
+with open(os.path.join(brittle, "run/qs/steps.csv")) as f:
+    rows = [{k: number(v) for k, v in r.items()} for r in csv.DictReader(f)]
+S = [r["S_load"] for r in rows]
+peak_i = max(range(len(S)), key=lambda i: S[i])
+n_dam = [r["n_damaged"] for r in rows]
+n_brk = [r["n_broken"] for r in rows]
+controls = [r["control"] for r in rows]
+print("4: %d steps; peak S_zz %.6e at step %d; end S_zz %.3e (%.4f x peak); n_damaged %d -> %d, "
+      "n_broken %d; %d steps under dissipation control"
+      % (len(rows), S[peak_i], peak_i + 1, S[-1], S[-1] / S[peak_i], n_dam[0], n_dam[-1], n_brk[-1],
+         controls.count("dissipation")))
+# (a) the damaged-link count, through damage(): none in the elastic first step,
+#     then growing (never falling: damage does not heal) to most of the links
+#     around the crack; broken() counts links that are gone.
+if not (n_dam[0] == 0 and n_dam[-1] > 10 and all(b >= a for a, b in zip(n_dam, n_dam[1:])) and n_brk[-1] > 0):
+    failures.append("damaged/broken link counts wrong: n_damaged %s, n_broken at the end %d" % (n_dam, n_brk[-1]))
+# (b) past the peak the analysis follows the softening under dissipation
+#     control, which it enters only when it sees damaged links.
+if "dissipation" not in controls[peak_i:]:
+    failures.append("dissipation control was never entered after the peak (control column: %s)" % controls)
+# (c) the cell separated: exit 0 (run() checks it), the stress after the peak
+#     below stop_ratio = 2 % of it (a stop that needs damaged links too).
+if not (peak_i < len(rows) - 1 and S[-1] < 0.02 * S[peak_i] and "fell below 0.020000 x its peak" in stdout):
+    failures.append("the run did not end separated: end S_zz %.3e, peak %.3e" % (S[-1], S[peak_i]))
+# (d) numbers against independent values. The elastic first step: its slope is
+#     the cell's Young's modulus along z, E_z = 1/C_33 of the homogenization of
+#     the same packing with LinkElastic of the same k_N, k_S (a linear solve).
+D = homogenized_D(exe, packing, 1.0, 0.25, os.path.join(work, "brittle_homog"))
+E_z = 1.0 / np.linalg.inv(D)[2, 2]
+slope = S[0] / rows[0]["E_load"]
+print("4d: elastic slope S_zz/E_zz = %.10e, homogenized E_z = %.10e (rel. diff %.1e)"
+      % (slope, E_z, abs(slope - E_z) / E_z))
+if not abs(slope - E_z) <= 1e-6 * E_z:
+    failures.append("elastic slope %.10e differs from the homogenized E_z %.10e" % (slope, E_z))
+# ... and w_links, the links' dissipation the analysis summed, against the sum
+#     over links of A L D(kappa_eq) / V with D = the integral of 1/2 k_N k^2 d omega
+#     for BrittleLink's omega, integrated numerically here, of each link's
+#     final kappa_eq in results.h5.
+closed = links_damage_dissipation(os.path.join(brittle, "run"), packing, 1.0, 1e-4, 1e-3, history="kappa_eq")
+w_links, dissipated = rows[-1]["w_links"], rows[-1]["dissipated"]
+print("4d: w_links = %.9e, sum A L D(kappa_eq)/V = %.9e (rel. diff %.1e); w_ext - w_stored = %.6e"
+      % (w_links, closed, abs(w_links - closed) / closed, dissipated))
+if not abs(w_links - closed) <= 1e-6 * closed:
+    failures.append("w_links %.9e differs from the links' closed-form dissipation %.9e" % (w_links, closed))
 
 
 def cell(name, material, confinement, plugin=True):
@@ -103,7 +154,8 @@ def cell(name, material, confinement, plugin=True):
         f.write("# isotropic compression to %g, then shear E_xy at fixed normal strains\n" % e)
         if plugin:  # by file name, found through LINKFEM_PLUGIN_PATH
             f.write('Plugin "libmohr_coulomb.so"\n')
-        f.write("Analysis quasistatic integration implicit vtk_every -1\n")
+        # only steps.csv is read: no VTK, checkpoint or crack picture (matplotlib, seconds)
+        f.write("Analysis quasistatic integration implicit vtk_every -1 checkpoint_every 0 crack_picture 0\n")
         f.write('Packing file "%s"\n' % packing)
         f.write("Links ratio 1.05 material 1\n")
         f.write("Material 1 %s\n" % material)
@@ -188,7 +240,7 @@ def cubic_plateau(name, mu, e):
     deck = os.path.join(work, name + ".in")
     with open(deck, "w") as f:
         f.write('Plugin "libmohr_coulomb.so"\n')
-        f.write("Analysis quasistatic integration implicit vtk_every -1\n")
+        f.write("Analysis quasistatic integration implicit vtk_every -1 checkpoint_every 0 crack_picture 0\n")
         f.write('Packing file "%s"\n' % cubic)
         f.write("Links ratio 1.05 material 1\n")
         f.write("Material 1 MohrCoulombDamage %s mu %g\n" % (common, mu))

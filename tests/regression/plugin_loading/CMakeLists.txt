@@ -11,8 +11,10 @@ set(mc_source ${PROJECT_SOURCE_DIR}/examples/plugins/mohr_coulomb/mohr_coulomb.c
 linkfem_test_plugin(test_plugin_mohr_coulomb mohr_coulomb ${mc_source})
 # The same file under another name: registers MohrCoulombDamage a second time.
 linkfem_test_plugin(test_plugin_mohr_coulomb_copy mohr_coulomb_copy ${mc_source})
+# The guide's BrittleLink (docs/writing-a-material.md), for its tangent and dissipation.
+linkfem_test_plugin(test_plugin_brittle_link brittle_link ${PROJECT_SOURCE_DIR}/examples/plugins/brittle_link/brittle_link.cpp)
 set(bad_plugins bad_version no_register no_entry clash_builtin throws empty static_registrar throwing_material)
-set(plugin_targets test_plugin_mohr_coulomb test_plugin_mohr_coulomb_copy)
+set(plugin_targets test_plugin_mohr_coulomb test_plugin_mohr_coulomb_copy test_plugin_brittle_link)
 foreach(bad ${bad_plugins})
   linkfem_test_plugin(test_plugin_${bad} ${bad} ${CMAKE_CURRENT_SOURCE_DIR}/plugins/${bad}.cpp)
   list(APPEND plugin_targets test_plugin_${bad})
@@ -48,10 +50,13 @@ plugin_bad_deck(implex_unsupported "implex_unsupported.in:10:1: material 1 (Mohr
 plugin_bad_deck(ctor_throws
   "ctor_throws.in:9:1: Material 1 (ThrowingLink, from plug-in '${plugin_dir}/libthrowing_material.so'): its constructor failed: cannot open my calibration table 'table.dat'")
 # ... and one that throws inside evaluate() during a quasi-static step: one
-# message (exit 2), no PETSc traceback.
+# message (exit 2), no PETSc traceback, naming the Material record, the
+# material, the plug-in's library and the call, then what was thrown (the
+# default integration asks for the IMPL-EX update, which for a material
+# without history is evaluate()).
 add_test(NAME plugin_evaluate_throws
          COMMAND ${LINKFEM_PYTHON} ${PROJECT_SOURCE_DIR}/tests/regression/cli_safety/expect_exit.py ${LINKFEM_EXE}
-                 2 "linkfem: error (rank 0): ThrowingLink: strain table ends at 1e-5"
+                 2 "linkfem: error (rank 0): evaluate_throws.in:7:1: Material 1 (ThrowingLink, from plug-in '${plugin_dir}/libthrowing_material.so'): evaluate_extrapolated() failed: ThrowingLink: strain table ends at 1e-5"
                  evaluate_throws.in -o ${CMAKE_CURRENT_BINARY_DIR}/out/evaluate_throws --overwrite
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(plugin_evaluate_throws PROPERTIES LABELS regression TIMEOUT 60

@@ -92,14 +92,14 @@ def damage_dissipation(k, kn, eps0, epsf, samples=20001):
     return float(np.sum(0.5 * (y[1:] + y[:-1]) * np.diff(x)))
 
 
-def links_damage_dissipation(outdir, packing, kn, eps0, epsf):
+def links_damage_dissipation(outdir, packing, kn, eps0, epsf, history="kappa"):
     """sum over links A L D(kappa) / V at the last step of the run's
-    outdir/qs/results.h5 (kappa: the history column of that name; A, L and V
+    outdir/qs/results.h5 (kappa: the history column named `history`; A, L and V
     from the file)."""
     import h5py
     with h5py.File(os.path.join(outdir, "qs", "results.h5"), "r") as f:
         names = f["links"].attrs["history_names_1"]
         names = (names.decode() if isinstance(names, bytes) else str(names)).split(",")
-        kappa = f[f"steps/{int(f.attrs['last_step']):06d}/history"][:, names.index("kappa")]
+        kappa = f[f"steps/{int(f.attrs['last_step']):06d}/history"][:, names.index(history)]
         A, L, V = f["links/area"][:], f["links/length"][:], float(f.attrs["volume"][0])
     return sum(a * l * damage_dissipation(k, kn, eps0, epsf) for a, l, k in zip(A, L, kappa)) / V
