@@ -12,6 +12,7 @@
 /// already satisfies them, so their columns are zeroed as well (the Newton
 /// update of a prescribed DOF is zero) and K's symmetry is kept. The free
 /// frame-stress rows are solved to zero: that is the mixed control.
+#include <exception>
 #include <functional>
 #include <memory>
 #include <string>
@@ -263,6 +264,7 @@ class QuasiStaticSolver {
   // What the callbacks found wrong in the current attempt (NaN/inf, an
   // inadmissible state): set inside SNESSolve, read when the attempt fails.
   std::string fault_;
+  std::exception_ptr thrown_;  // a C++ exception a callback caught (a plug-in's), rethrown after SNESSolve
   std::string line_search_;  // the SNES line search type in use (after options)
   PetscInt max_it_ = 25;     // the SNES iteration limit in use (after options)
   TangentKind jacobian_kind_ = TangentKind::Consistent;  // settings_.tangent, but Secant in that retry

@@ -193,6 +193,7 @@ PetscErrorCode QuasiStaticSolver::form_function(SNES snes, Vec x, Vec F, void* c
     self->fault_ = e.what();
     PetscCall(SNESSetFunctionDomainError(snes));
   } catch (const std::exception& e) {
+    self->thrown_ = std::current_exception();
     SETERRQ(self->model_.comm, PETSC_ERR_LIB, "%s", e.what());
   }
   return 0;
@@ -211,6 +212,7 @@ PetscErrorCode QuasiStaticSolver::form_jacobian(SNES snes, Vec x, Mat J, Mat P, 
       PetscCall(SNESSetJacobianDomainError(snes));
     }
   } catch (const std::exception& e) {
+    self->thrown_ = std::current_exception();
     SETERRQ(self->model_.comm, PETSC_ERR_LIB, "%s", e.what());
   }
   return 0;

@@ -25,7 +25,10 @@ SNESConvergedReason QuasiStaticSolver::attempt(PetscInt* its, PetscInt* lits) {
   history_.rollback();
   fault_.clear();
   const double t0 = MPI_Wtime();
-  LF_PETSC(SNESSolve(snes_, nullptr, x_));
+  const PetscErrorCode solved = SNESSolve(snes_, nullptr, x_);
+  // A callback's exception is the error itself, not PETSc's report of where SNESSolve stopped.
+  if (solved && thrown_) std::rethrow_exception(std::exchange(thrown_, nullptr));
+  LF_PETSC(solved);
   work_stats_.total_s += MPI_Wtime() - t0;
   SNESConvergedReason reason;
   PetscInt n = 0, l = 0;

@@ -59,5 +59,6 @@ add_test(NAME plugin_evaluate_throws
                  2 "linkfem: error (rank 0): evaluate_throws.in:7:1: Material 1 (ThrowingLink, from plug-in '${plugin_dir}/libthrowing_material.so'): evaluate_extrapolated() failed: ThrowingLink: strain table ends at 1e-5"
                  evaluate_throws.in -o ${CMAKE_CURRENT_BINARY_DIR}/out/evaluate_throws --overwrite
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+# (PETSc's report of where SNESSolve stopped would add nothing to it.)
 set_tests_properties(plugin_evaluate_throws PROPERTIES LABELS regression TIMEOUT 60
-  ENVIRONMENT LINKFEM_PLUGIN_PATH=${plugin_dir})
+  ENVIRONMENT LINKFEM_PLUGIN_PATH=${plugin_dir} FAIL_REGULAR_EXPRESSION "PETSc error|SNESSolve")
