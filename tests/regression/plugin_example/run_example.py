@@ -28,6 +28,7 @@ import shutil
 import subprocess
 import sys
 
+import h5py
 import numpy as np
 
 build_dir, source_dir, work, cmake = sys.argv[1:5]
@@ -116,6 +117,18 @@ print("4: %d steps; peak S_zz %.6e at step %d; end S_zz %.3e (%.4f x peak); n_da
 #     around the crack; broken() counts links that are gone.
 if not (n_dam[0] == 0 and n_dam[-1] > 10 and all(b >= a for a, b in zip(n_dam, n_dam[1:])) and n_brk[-1] > 0):
     failures.append("damaged/broken link counts wrong: n_damaged %s, n_broken at the end %d" % (n_dam, n_brk[-1]))
+#     At the last step, against BrittleLink's omega(kappa_eq) computed here from
+#     each link's history in results.h5: the damage written per link, and the
+#     two counts (omega > 0; omega > 0.99, LinkMaterial's default broken()).
+with h5py.File(os.path.join(brittle, "run/qs/results.h5"), "r") as f:
+    last = f["steps/%06d" % int(f.attrs["last_step"])]
+    kappa, damage, broken = last["history"][:, 0], last["damage"][:], last["broken"][:]
+omega = np.where(kappa > 1e-4, 1 - 1e-4 / np.maximum(kappa, 1e-4) * np.exp(-(kappa - 1e-4) / 1e-3), 0.0)
+print("4a: last step: %d links with omega > 0, %d with omega > 0.99 (from kappa_eq); max |damage - omega| %.1e"
+      % (np.count_nonzero(omega > 0), np.count_nonzero(omega > 0.99), np.max(np.abs(damage - omega))))
+if not (np.max(np.abs(damage - omega)) <= 1e-12 and np.count_nonzero(omega > 0) == n_dam[-1]
+        and np.count_nonzero(omega > 0.99) == n_brk[-1] == np.count_nonzero(broken)):
+    failures.append("per-link damage or the counts disagree with omega(kappa_eq) of the history")
 # (b) past the peak the analysis follows the softening under dissipation
 #     control, which it enters only when it sees damaged links.
 if "dissipation" not in controls[peak_i:]:
