@@ -17,6 +17,7 @@
 #include "registry/material_registry.hpp"
 #include "registry/plugin_api.hpp"
 #include "registry/plugin_loader.hpp"
+#include "registry/plugin_material.hpp"
 
 namespace fs = std::filesystem;
 using namespace linkfem;
@@ -253,6 +254,30 @@ TEST(PluginLoader, BrittleLinkDissipatesWhatItsHistorySays) {
   EXPECT_NEAR(work - stored, dissipated, 1e-8 * dissipated);
   // Fully broken, it has dissipated k_N eps0 (eps0/2 + epsf) per link volume.
   EXPECT_NEAR(dissipated, 1e-4 * (0.5e-4 + 2e-4), 0.01 * 1e-4 * (0.5e-4 + 2e-4));
+}
+
+TEST(PluginLoader, WhatAPluginMaterialThrowsNamesItsRecordMaterialAndLibrary) {
+  // A material made as a deck makes it (MaterialFactory::create) forwards to
+  // the plug-in's object, and its exceptions carry the record's place.
+  load_plugin(plugin("throwing_material"), kWhere);
+  const auto records = tokenize_deck("Material 4 ThrowingLink kn 2 throw_in evaluate", "deck.in");
+  const MaterialFactory* f = MaterialRegistry::instance().find("ThrowingLink");
+  ASSERT_NE(f, nullptr);
+  const ParamSpec spec = f->params();
+  const ParamValues v = parse_record(records.at(0), {true, true, 0, 0}, [&](const Token&) -> const ParamSpec& { return spec; });
+  const auto m = f->create(v, 4, records.at(0).loc());
+  EXPECT_EQ(m->elastic_stiffness(), Mat3(Vec3(2, 2, 2).asDiagonal()));
+  test::MaterialPoint pt(*m);
+  EXPECT_TRUE(pt.evaluate({1e-6, 0, 0}));
+  EXPECT_DOUBLE_EQ(pt.sigma()[0], 2e-6);
+  try {
+    pt.evaluate({1e-4, 0, 0});
+    ADD_FAILURE() << "no exception";
+  } catch (const PluginFailure& e) {
+    EXPECT_EQ(std::string(e.what()), "deck.in:1:1: Material 4 (ThrowingLink, from plug-in '" +
+                                         fs::canonical(plugin("throwing_material")).string() +
+                                         "'): evaluate() failed: ThrowingLink: strain table ends at 1e-5");
+  }
 }
 
 TEST(PluginLoader, DeckPluginRecordIsLoadedBeforeMaterialsRelativeToTheDeck) {
