@@ -18,8 +18,6 @@ try:  # libXdmfCore first, so that libXdmf's dependency on it is this build
     _lib = ctypes.CDLL(os.path.join(_DIR, "libXdmf.so.3"))
 except OSError as e:
     raise ImportError(f"libXdmf3 not found ({e}): install the Debian package libxdmf3 (scripts/install-deps.sh)")
-_libc = ctypes.CDLL(None)
-_libc.free.argtypes = [_P]
 
 
 def _fn(lib, name, restype, *argtypes):
@@ -57,8 +55,11 @@ _array_read = _fn(_core, "XdmfArrayRead", None, _P, _STATUS)
 _array_release = _fn(_core, "XdmfArrayRelease", None, _P)
 _array_size = _fn(_core, "XdmfArrayGetSize", _UINT, _P)
 _array_dimensions = _fn(_core, "XdmfArrayGetDimensionsString", ctypes.c_char_p, _P)
-_array_values = _fn(_core, "XdmfArrayGetValues", _P, _P, _UINT, _INT, _UINT, _UINT, _UINT, _STATUS)
-_FLOAT64 = _fn(_core, "XdmfArrayTypeFloat64", _INT)()
+_array_type = _fn(_core, "XdmfArrayGetArrayType", _INT, _P, _STATUS)
+_array_storage = _fn(_core, "XdmfArrayGetValuesInternal", _P, _P)
+_DTYPES = {_fn(_core, f"XdmfArrayType{k}", _INT)(): np.dtype(t) for k, t in
+           (("Int8", "i1"), ("Int16", "i2"), ("Int32", "i4"), ("Int64", "i8"), ("UInt8", "u1"), ("UInt16", "u2"),
+            ("UInt32", "u4"), ("Float32", "f4"), ("Float64", "f8"))}
 _SUCCESS = 1  # XDMF_SUCCESS of XdmfError.hpp
 
 
@@ -71,18 +72,17 @@ def _checked(what, call, *args):
 
 
 def _values(array, what):
-    """An XDMF array's values (its heavy data read: HDF5, hyperslabs) as
-    float64, shaped by its declared dimensions."""
+    """An XDMF array's values (its heavy data read: HDF5, hyperslabs,
+    functions) as float64, shaped by the dimensions it has after reading."""
     _checked(f"reading {what}", _array_read, array)
     n = _array_size(array)
     dims = [int(d) for d in _array_dimensions(array).split()]
     if n != int(np.prod(dims)):
         raise RuntimeError(f"libXdmf3: {what} holds {n} values, declared {dims}")
-    p = _checked(f"the values of {what}", _array_values, array, 0, _FLOAT64, n, 1, 1)
-    out = np.ctypeslib.as_array(ctypes.cast(p, ctypes.POINTER(ctypes.c_double)), (n,)).copy().reshape(dims)
-    _libc.free(p)
+    dtype = _DTYPES[_checked(f"the type of {what}", _array_type, array)]
+    raw = ctypes.string_at(_array_storage(array), n * dtype.itemsize)  # the array's own storage, copied
     _array_release(array)
-    return out
+    return np.frombuffer(raw, dtype=dtype).astype(np.float64).reshape(dims)
 
 
 class Grid:
