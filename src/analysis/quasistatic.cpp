@@ -167,7 +167,11 @@ std::string QuasiStaticSolver::solver_description() const {
   LF_PETSC(KSPGetPC(ksp, &pc));
   PCType pt;
   LF_PETSC(PCGetType(pc, &pt));
-  return std::string(st) + " / " + kt + " + " + pt;
+  PetscBool shell = PETSC_FALSE;
+  LF_PETSC(PetscObjectTypeCompare((PetscObject)pc, PCSHELL, &shell));
+  const char* name = nullptr;
+  if (shell) LF_PETSC(PCShellGetName(pc, &name));
+  return std::string(st) + " / " + kt + " + " + (name ? std::string("GAMG, ") + name : std::string(pt));
 }
 
 std::string QuasiStaticSolver::rejection_reason(SNESConvergedReason reason, PetscInt its) const {

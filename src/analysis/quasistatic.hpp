@@ -232,7 +232,7 @@ class QuasiStaticSolver {
   /// The SNES's own KSP back after fallback_direct() (nothing otherwise).
   void restore_preconditioner();
   static void use_direct_factorisation(PC pc);
-  /// GAMG on the particle rows, LU on the frame rows, additively (beyond kDirectDofs).
+  /// GAMG on the particle rows, the frame rows exactly (beyond kDirectDofs).
   void use_split_preconditioner(PC pc);
   /// The least iteration count of a linear solve that makes the next Newton
   /// iteration rebuild the preconditioner (jacobian()).

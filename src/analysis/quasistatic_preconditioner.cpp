@@ -1,7 +1,7 @@
 // The linear solver inside the quasi-static Newton iterations (quasistatic.hpp):
 // GMRES on the Jacobian, preconditioned by the stabilised Jacobian P_,
-// factorised directly (MUMPS LU) for the smallest cells and by a field split
-// beyond (GAMG on the particles, LU on the six frame strains); and the direct
+// factorised directly (MUMPS LU) for the smallest cells and beyond by GAMG on
+// the particles with the six frame strains exact (their Schur complement); and the direct
 // solver that a step falls back to when GAMG leaves GMRES short
 // (fallback_direct()).
 #include <mpi.h>
@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "analysis/quasistatic.hpp"
+#include "fem/frame_schur.hpp"
 #include "fem/linear_solver.hpp"
 
 namespace linkfem {
@@ -26,9 +27,10 @@ void QuasiStaticSolver::use_direct_factorisation(PC pc) {
 // coarse level, whose Galerkin products slow down with them (bench/RESULTS.md,
 // "Quasi-static"). Split off, the particle block is as sparse as the
 // homogenization's and gets the same GAMG (block size 6, rigid-body near null
-// space, LinkFEM's coarsening defaults); the 6×6 frame block is factorised
-// (redundant LU). The additive split leaves out the two coupling blocks, a
-// perturbation of rank ≤ 12, paid for in Krylov iterations.
+// space, LinkFEM's coarsening defaults); the frame strains are then treated
+// exactly through their 6 × 6 Schur complement (fem/frame_schur.hpp), whose
+// coupling an additive split leaves out, paid for in Krylov iterations
+// (bench/RESULTS.md, "Frame Schur complement").
 void QuasiStaticSolver::use_split_preconditioner(PC pc) {
   PetscInt lo, hi;
   LF_PETSC(MatGetOwnershipRange(P_, &lo, &hi));
@@ -42,8 +44,8 @@ void QuasiStaticSolver::use_split_preconditioner(PC pc) {
                            frame.out()));
   // The rigid-body modes the constructor attached to P_, restricted to the
   // particle rows (their frame entries are zero, so the restriction stays
-  // orthonormal); PCFIELDSPLIT hands a null space composed on a split's IS to
-  // that split's matrix.
+  // orthonormal).
+  PetscNullSpace nsp;
   {
     MatNullSpace whole;
     LF_PETSC(MatGetNearNullSpace(P_, &whole));
@@ -61,21 +63,14 @@ void QuasiStaticSolver::use_split_preconditioner(PC pc) {
       LF_PETSC(VecRestoreSubVector(modes[k], particles, &view));
       raw[k] = sub[k];
     }
-    PetscNullSpace nsp;
     LF_PETSC(MatNullSpaceCreate(model_.comm, PETSC_FALSE, n, raw.data(), nsp.out()));
-    LF_PETSC(PetscObjectCompose((PetscObject)particles.get(), "nearnullspace", (PetscObject)nsp.get()));
   }
-  LF_PETSC(PCSetType(pc, PCFIELDSPLIT));
-  LF_PETSC(PCFieldSplitSetType(pc, PC_COMPOSITE_ADDITIVE));
-  LF_PETSC(PCFieldSplitSetIS(pc, "particles", particles));
-  LF_PETSC(PCFieldSplitSetIS(pc, "frame", frame));
   const char* prefix = nullptr;
   LF_PETSC(PCGetOptionsPrefix(pc, &prefix));
-  const std::string p = prefix ? prefix : "";
-  default_option(p + "fieldsplit_particles_", "pc_type", "gamg");
-  default_gamg_coarsening(p + "fieldsplit_particles_");
-  default_gamg_eigen_estimate(p + "fieldsplit_particles_");
-  default_option(p + "fieldsplit_frame_", "pc_type", "redundant");
+  const std::string p = std::string(prefix ? prefix : "") + "particles_";
+  default_gamg_coarsening(p);
+  default_gamg_eigen_estimate(p);
+  use_frame_schur_preconditioner(pc, particles, frame, nsp, p);
 }
 
 void QuasiStaticSolver::refresh_preconditioner(Mat J, Mat P) {

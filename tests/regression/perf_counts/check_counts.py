@@ -37,16 +37,15 @@ RATIO = 1.05
 # relative residual of 1e-12; 13 at the homogenization's 1e-10 (energy form of
 # D_e, src/fem/linear_solver.hpp kHomogenizationRtol).
 BASELINE = {"direct": 2, "gamg": 13}
-# GMRES iterations per elastic quasi-static step with the default solver (field
-# split, GAMG on the particles), measured: 34. Before the affine predictor, 2-3
-# Newton iterations and 81-170 GMRES iterations per step.
-QS_BASELINE = 34
+# GMRES iterations per elastic quasi-static step with the default solver (GAMG
+# on the particles, the frame strains through their Schur complement), measured: 22.
+QS_BASELINE = 22
 QS_ELASTIC_STEPS = 4  # the first link reaches eps0 = 1e-4 after step 5 at 2e-5 per step
 # IMPL-EX, the first 40 steps (through the peak, cut there, to 0.92 of it),
-# measured: 128 Newton iterations (with the corrections at the steps' loads
-# that implex_tolerance 1e-3 asks for), 5 625 CG iterations and the
+# measured: 129 Newton iterations (with the corrections at the steps' loads
+# that implex_tolerance 1e-3 asks for), 3 437 CG iterations and the
 # preconditioner set-ups printed in the summary (kept across steps).
-IMPLEX_STEPS, IMPLEX_BASELINE = 40, {"snes_its": 128, "ksp_its": 5625, "pc_setups": 1}
+IMPLEX_STEPS, IMPLEX_BASELINE = 40, {"snes_its": 129, "ksp_its": 3437, "pc_setups": 1}
 
 
 

@@ -52,7 +52,7 @@ log1 = run([exe, deck, "-o", os.path.join(out, "split_np1"), "-linkfem_stop_afte
 log2 = run(mpiexec + ["-n", "2", exe, deck, "-o", os.path.join(out, "split_np2"), "-linkfem_stop_after_step", "11"])
 a = read_steps(os.path.join(out, "split_np1", "steps.csv"))
 b = read_steps(os.path.join(out, "split_np2", "steps.csv"))
-ok &= check("N = 400 uses the field split", "fieldsplit" in log1 and "fieldsplit" in log2, "the solver lines")
+ok &= check("N = 400 uses the frame Schur complement", "frame Schur" in log1 and "frame Schur" in log2, "the solver lines")
 ok &= check("N = 400: 11 steps each", len(a["step"]) == 11 and len(b["step"]) == 11,
             f"{len(a['step'])} vs {len(b['step'])}")
 if len(a["step"]) == len(b["step"]) == 11:

@@ -53,7 +53,7 @@ def same_curve(label, a, b, n):
 
 log_g, g = case("gamg", "", [], 11)
 log_lu, lu = case("lu", "", ["-pc_type", "lu", "-pc_factor_mat_solver_type", "mumps"], 11)
-ok = check("default is the GAMG field split", "gmres + fieldsplit" in log_g, "the solver line of the default run")
+ok = check("default is GAMG with the frame Schur complement", "gmres + GAMG, frame Schur complement" in log_g, "the solver line of the default run")
 ok &= check("LU when asked", "gmres + lu" in log_lu, "the solver line of the -pc_type lu run")
 ok &= check("through the peak", int(lu["n_damaged"][-1]) > 0 and lu["S_load"][-1] >= lu["S_load"][-2] - 1e-12,
             f"{int(lu['n_damaged'][-1])} damaged links at step 11")
