@@ -12,6 +12,14 @@
 /// already satisfies them, so their columns are zeroed as well (the Newton
 /// update of a prescribed DOF is zero) and K's symmetry is kept. The free
 /// frame-stress rows are solved to zero: that is the mixed control.
+///
+/// Where each part lives: run(), the step loop (plan → predict → solve and
+/// judge → commit), in quasistatic.cpp; the choice of control, the step size
+/// and their transitions in quasistatic_step_controller.*; M, the residual, the
+/// Jacobian and the convergence test in quasistatic_mixed_control.cpp; the
+/// retries of a failed Newton solve in quasistatic_retry.cpp; the linear
+/// solver in quasistatic_preconditioner.cpp; IMPL-EX's error and corrections in
+/// quasistatic_implex.cpp; the checkpoint in quasistatic_checkpoint.*.
 #include <exception>
 #include <functional>
 #include <memory>
@@ -113,6 +121,9 @@ struct QuasiStaticProgress {
   StepResult last, before_last;   ///< the last two committed steps
 };
 
+struct StepPlan;
+class StepController;
+
 /// Newton ran but did not get there (no domain error, no NaN): a fixed stall
 /// of |F| or a cycle (line search exhausted, iteration limit, divergence), the
 /// failures another way of iterating from the same predictor may mend and a
@@ -167,6 +178,25 @@ class QuasiStaticSolver {
   void set_notice(std::function<void(const std::string&)> notice) { notice_ = std::move(notice); }
 
  private:
+  /// One attempt at a step, judged: converged, admissible under dissipation
+  /// control, within the IMPL-EX tolerance (after corrections).
+  struct Trial {
+    bool ok = false;
+    StepResult r;       ///< the state at the solution (when ok), with the solver's counts
+    std::string why;    ///< why not ok, in words
+    bool stalled = false;  ///< Newton stalled (stalled_newton()), no domain error
+  };
+  // The step loop of run(), in its order.
+  void set_tolerances(const std::vector<LoadSegment>& segments);
+  void begin_segment(const LoadSegment& seg, bool resuming);
+  /// The prescribed rows and the residual for strain or dissipation control.
+  void use_control(bool dissipation);
+  /// The step's initial guess x_ = xbar_ and its tolerances, for the plan.
+  void predict(const StepPlan& plan, const StepController& ctl);
+  Trial solve_and_judge(const StepPlan& plan, StepController& ctl);
+  /// The solution becomes the committed state (history, u, x).
+  void commit();
+
   static PetscErrorCode form_function(SNES, Vec x, Vec F, void* ctx);
   /// SNES's own test, and then the free frame-stress rows (the mixed control)
   /// below free_tolerance_: a step is never committed with them unconverged.
@@ -186,6 +216,7 @@ class QuasiStaticSolver {
   static PetscErrorCode form_jacobian(SNES, Vec x, Mat J, Mat P, void* ctx);
   void residual(Vec x, Vec F);
   void jacobian(Vec x, Mat J, Mat P);
+  void build_frame_map();  // M_, the identity until set_frame()
   void set_frame(const LoadFrame& f);
   Vec6 control_values(Vec v) const;  // the 6 control-node entries, on all ranks
   void set_control_values(Vec v, const Vec6& e, const std::vector<int>& which);
@@ -250,10 +281,12 @@ class QuasiStaticSolver {
   PetscVec x_, xc_, xp_, u_, fint_, shift_, xbar_, work_;
   PetscSNES snes_;
   std::vector<PetscInt> rows_;  // prescribed rows (this rank)
+  std::vector<PetscInt> strain_rows_;  // those of strain control in the segment's frame
+  double link_stiffness_ = 0;  // the largest k_N: a stress scale with the strain
   // Dissipation control (when active): the driven row k holds the constraint
   // ½(S_n Δε − ε_n ΔS) = Δτ on the driven frame pair (ε'_k, S'_k).
   bool dissipation_ = false;
-  double dis_S_ = 0, dis_eps_ = 0, dis_tau_ = 0, dis_scale_ = 1, dis_tau_prev_ = 0;
+  double dis_S_ = 0, dis_eps_ = 0, dis_tau_ = 0, dis_scale_ = 1;
   double diag_ = 1.0;
   int control_owner_ = 0;
   PetscInt e0_ = 0;

@@ -24,6 +24,34 @@ struct OutsideDomain : std::domain_error {
 
 }  // namespace
 
+void QuasiStaticSolver::build_frame_map() {
+  // M = blockdiag(I, R): identity except the 6×6 control block (kept dense in
+  // the pattern so that every frame fits the same structure); set_frame() fills R.
+  PetscInt lo, hi, N;
+  LF_PETSC(MatGetOwnershipRange(Kg_, &lo, &hi));
+  LF_PETSC(MatGetSize(Kg_, &N, nullptr));
+  // Block size 6 (one node): the products below inherit it, and GAMG, when
+  // chosen with -pc_type gamg, aggregates nodes instead of single DOFs.
+  LF_PETSC(MatCreate(model_.comm, M_.out()));
+  LF_PETSC(MatSetSizes(M_, hi - lo, hi - lo, N, N));
+  LF_PETSC(MatSetBlockSize(M_, kDofsPerNode));
+  LF_PETSC(MatSetType(M_, MATAIJ));
+  LF_PETSC(MatSeqAIJSetPreallocation(M_, 6, nullptr));
+  LF_PETSC(MatMPIAIJSetPreallocation(M_, 6, nullptr, 6, nullptr));
+  LF_PETSC(MatSetOption(M_, MAT_IGNORE_ZERO_ENTRIES, PETSC_FALSE));
+  for (PetscInt r = lo; r < hi; ++r)
+    if (r < e0_) LF_PETSC(MatSetValue(M_, r, r, 1.0, INSERT_VALUES));
+  if (e0_ >= lo && e0_ < hi) {
+    PetscInt idx[6];
+    double one[36];
+    for (int i = 0; i < 6; ++i) idx[i] = e0_ + i;
+    for (int i = 0; i < 36; ++i) one[i] = (i % 7 == 0) ? 1.0 : 0.0;
+    LF_PETSC(MatSetValues(M_, 6, idx, 6, idx, one, INSERT_VALUES));
+  }
+  LF_PETSC(MatAssemblyBegin(M_, MAT_FINAL_ASSEMBLY));
+  LF_PETSC(MatAssemblyEnd(M_, MAT_FINAL_ASSEMBLY));
+}
+
 Vec6 QuasiStaticSolver::control_values(Vec v) const {
   Vec6 e = Vec6::Zero();
   if (model_.rank() == control_owner_) {
