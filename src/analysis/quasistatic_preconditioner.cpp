@@ -101,8 +101,8 @@ void QuasiStaticSolver::refresh_preconditioner(Mat J, Mat P) {
 bool QuasiStaticSolver::fallback_direct(SNESConvergedReason reason, PetscInt its, long step) {
   // Past the peak the consistent tangent is indefinite and, near separation,
   // nearly singular; an AMG preconditioner built for the elastic operator may
-  // then leave GMRES short of its tolerance (measured at N = 400: DIVERGED_ITS
-  // on the first softening steps). A factorisation is exact for the stabilised
+  // then leave GMRES short of its tolerance on the first softening steps
+  // (bench/RESULTS.md, "Quasi-static"). A factorisation is exact for the stabilised
   // Jacobian, so GMRES converges again; it is dear (O(N^2) for a 3D periodic
   // cell), hence only for the step that needs it. It is a second KSP (options
   // prefix direct_), swapped in, so the first keeps its set-up for later steps.

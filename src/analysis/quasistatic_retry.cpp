@@ -98,10 +98,9 @@ void QuasiStaticSolver::restore_line_search() {
 }
 
 bool QuasiStaticSolver::fallback_secant(SNESConvergedReason reason, PetscInt its, long step) {
-  // Near separation (measured at 3-10 % of the peak in tension, the rotation
-  // study's material): the links across the crack all sit at the kink of (34)
-  // between softening (tangent −σ_N/ε_f < 0) and unloading along the secant
-  // ((1 − ω) k_N > 0), and the crack faces slide (large free E_xy) on links at
+  // Near separation (bench/RESULTS.md, "Following the softening"): the links
+  // across the crack all sit at the kink of (34) between softening (tangent
+  // −σ_N/ε_f < 0) and unloading along the secant ((1 − ω) k_N > 0), and the crack faces slide (large free E_xy) on links at
   // their shear cap, whose tangent is zero along the slip. The consistent
   // Jacobian is then nearly singular and wrong on one side of each kink:
   // Newton overshoots by ~10x (the line search keeps λ ≈ 0.1, then stalls at
@@ -109,9 +108,9 @@ bool QuasiStaticSolver::fallback_secant(SNESConvergedReason reason, PetscInt its
   // increment fails too). The secant Jacobian (damaged secant (1 − ω) k_N in
   // the normal direction, k_S c/|σ_trial| in shear) is positive on both sides
   // of every kink: the iteration converges only linearly but does not cycle
-  // (with full steps; a backtracking line search stalls with it too, measured).
+  // (with full steps; a backtracking line search stalls with it too).
   // Under strain control only: with the dissipation constraint the secant
-  // iteration drifts away (measured), and that control falls back to the
+  // iteration drifts away, and that control falls back to the
   // driven strain by itself when it cannot go on.
   if (settings_.control.secant_max_it <= 0 || dissipation_ || !fault_.empty() ||
       settings_.tangent != TangentKind::Consistent)
