@@ -9,6 +9,7 @@
 #include "analysis/hardware_bound.hpp"
 #include "analysis/homogenization_checks.hpp"
 #include "analysis/homogenization_operators.hpp"
+#include "analysis/love_weber.hpp"
 #include "elements/particle_link.hpp"
 #include "fem/affine_field.hpp"
 #include "fem/assembler.hpp"
@@ -151,17 +152,15 @@ HomogenizationResult homogenize(const Model& model, HomogenizationOperators& ops
     }
     check_stress_column(res.D, k, "reactions");
     // Love–Weber: σ = (1/V) Σ F ⊗ l over all links.
-    Mat3 s = Mat3::Zero();
+    LoveWeberSum sum;
     NonFiniteLinkFinder bad_link(model);
     asm_.for_each_link(x, [&](const LinkState& ls) {
-      const auto& pl = ls.link->element->link();
-      s += pl.facet_force(ls.stress) * (2.0 * pl.half_branch()).transpose();
+      sum.add(ls);
       bad_link.visit(ls);
     });
     if (const std::string bad = bad_link.describe(); !bad.empty())
       throw std::runtime_error("homogenization: " + load_case_name(k) + ": the link stress is not finite at " + bad);
-    MPI_Allreduce(MPI_IN_PLACE, s.data(), 9, MPI_DOUBLE, MPI_SUM, model.comm);
-    res.D_love_weber.col(k) = voigt(0.5 * (s + s.transpose()) / model.volume);
+    res.D_love_weber.col(k) = sum.stress(model.comm, model.volume);
     check_stress_column(res.D_love_weber, k, "Love–Weber average");
     lap("stress_recovery");
     report("load case " + std::to_string(k + 1) + "/6: " + std::to_string(res.iterations[k]) + " iterations");

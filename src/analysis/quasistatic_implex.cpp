@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "analysis/elastic_constants.hpp"
+#include "analysis/love_weber.hpp"
 #include "analysis/quasistatic.hpp"
 #include "elements/particle_link.hpp"
 
@@ -19,13 +20,9 @@ double QuasiStaticSolver::extrapolation_ratio(const StepResult& last, int segmen
 }
 
 Vec6 QuasiStaticSolver::love_weber_stress(Vec u, const Evaluation& how) {
-  Mat3 s = Mat3::Zero();
-  assembler_->for_each_link(u, how, [&](const LinkState& ls) {
-    const auto& pl = ls.link->element->link();
-    s += pl.facet_force(ls.stress) * (2.0 * pl.half_branch()).transpose();
-  });
-  MPI_Allreduce(MPI_IN_PLACE, s.data(), 9, MPI_DOUBLE, MPI_SUM, model_.comm);
-  return voigt(0.5 * (s + s.transpose()) / model_.volume);
+  LoveWeberSum sum;
+  assembler_->for_each_link(u, how, [&](const LinkState& ls) { sum.add(ls); });
+  return sum.stress(model_.comm, model_.volume);
 }
 
 double QuasiStaticSolver::extrapolation_error(Vec u, const StepResult& r, double peak) {
