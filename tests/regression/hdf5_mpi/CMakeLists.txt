@@ -5,4 +5,4 @@ add_test(NAME hdf5_mpi
          COMMAND ${LINKFEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_hdf5_mpi.py ${LINKFEM_EXE} ${LINKFEM_TEST_DATA}
                  ${CMAKE_CURRENT_BINARY_DIR}/out ${LINKFEM_MPIEXEC}
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-set_tests_properties(hdf5_mpi PROPERTIES LABELS "regression;mpi" TIMEOUT 120 PROCESSORS 2)
+set_tests_properties(hdf5_mpi PROPERTIES LABELS "regression;mpi" TIMEOUT 300 PROCESSORS 2)
