@@ -269,6 +269,10 @@ class QuasiStaticRunner : public AnalysisRunner {
       std::printf("peak: S_load = %.6e at E_load = %.6e (step %ld); end: w_ext = %.6e, dissipated = %.6e "
                   "(w_ext - w_stored), of which the links' own damage and slip work (the fracture energy) %.6e\n",
                   peak.S_load, peak.E_load, peak.step, last.w_ext, last.dissipated, last.w_links);
+      if (const std::string w = energy_balance_warning(last); !w.empty()) {
+        std::printf("warning: %s\n", w.c_str());
+        warn(w);
+      }
       if (peak.step == 1 && last.step > 1) {
         // The curve fell after its first step: the peak lies somewhere in (0, E_load of step 1].
         char w[400];

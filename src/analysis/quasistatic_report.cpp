@@ -2,9 +2,20 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace linkfem {
+
+std::string energy_balance_warning(const StepResult& last) {
+  if (!(last.dissipated > 0) || !(last.w_links > 1.03 * last.dissipated)) return "";
+  char w[400];
+  std::snprintf(w, sizeof w,
+                "the links' own work w_links = %.3e exceeds w_ext - w_stored = %.3e by %.0f %%: the energy balance "
+                "of the path does not close, so the fracture energy is in doubt (compare with integration implicit)",
+                last.w_links, last.dissipated, 100 * (last.w_links / last.dissipated - 1));
+  return w;
+}
 
 QuasiStaticReport::QuasiStaticReport(bool root, const std::string& log_path, const std::vector<LoadSegment>& segments,
                                      bool append)

@@ -16,6 +16,12 @@
 
 namespace linkfem {
 
+/// After the last step: a warning when the links' own work exceeds w_ext −
+/// w_stored by more than the trapezoidal sum of w_ext can explain (3 %),
+/// which no path of equilibria allows (docs/validation.md, rotation study);
+/// empty otherwise.
+std::string energy_balance_warning(const StepResult& last);
+
 class QuasiStaticReport {
  public:
   /// `root`: this rank prints (the others do nothing). `append`: continue the
