@@ -295,6 +295,7 @@ QuasiStaticSolver::Trial QuasiStaticSolver::solve_and_judge(const StepPlan& plan
   if (t.ok) {
     LF_PETSC(MatMult(M_, x_, work_));
     t.r = evaluate_state(work_);
+    t.x = control_values(x_);
   }
   if (t.ok && plan.dissipation) {
     // A step that leaves the loading quadrant or releases no energy is a
@@ -302,7 +303,7 @@ QuasiStaticSolver::Trial QuasiStaticSolver::solve_and_judge(const StepPlan& plan
     const StepResult& last = ctl.last();
     const int kd = ctl.driven();
     const double w = last.w_ext + 0.5 * (last.S + t.r.S).dot(t.r.E - last.E) - t.r.w_stored;
-    t.ok = ctl.admissible(control_values(x_)[kd], t.r.S_frame[kd], w);
+    t.ok = ctl.admissible(t.x[kd], t.r.S_frame[kd], w);
   }
   std::string implex_why;
   int corrections = 0;
@@ -311,9 +312,11 @@ QuasiStaticSolver::Trial QuasiStaticSolver::solve_and_judge(const StepPlan& plan
     // normal step (more and the step is cut), up to kMaxRelaxations at the
     // smallest one (snap-backs).
     t.r.implex_error = extrapolation_error(work_, t.r, ctl.peak());
-    if (t.r.implex_error > settings_.implex_tolerance)
+    if (t.r.implex_error > settings_.implex_tolerance) {
       t.ok = relax(step, ctl.peak(), ctl.at_smallest_step() ? kMaxRelaxations : kStepRelaxations, &t.r, &its,
                    &lits, &corrections, &implex_why);
+      t.x = control_values(x_);  // the free frame strains moved with the corrections
+    }
   }
   t.r.snes_its = int(its);
   t.r.ksp_its = int(lits);
@@ -358,7 +361,7 @@ QuasiStaticOutcome QuasiStaticSolver::run(const std::vector<LoadSegment>& segmen
       const StepPlan plan = ctl.plan();
       predict(plan, ctl);
       const Trial t = solve_and_judge(plan, ctl);
-      if (t.ok && ctl.overshoots(control_values(x_))) {
+      if (t.ok && ctl.overshoots(t.x)) {
         // Past the target under dissipation control: the rest under strain control.
         history_.abandon_step();
         use_control(false);
@@ -375,7 +378,7 @@ QuasiStaticOutcome QuasiStaticSolver::run(const std::vector<LoadSegment>& segmen
         continue;
       }
       commit();
-      const StepResult r = ctl.accept(t.r, plan, control_values(x_));
+      const StepResult r = ctl.accept(t.r, plan, t.x);
       use_control(ctl.dissipation());
       // The loop state after this step, complete before on_step() sees it (a
       // checkpoint written there restarts exactly here).

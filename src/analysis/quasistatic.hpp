@@ -183,6 +183,7 @@ class QuasiStaticSolver {
   struct Trial {
     bool ok = false;
     StepResult r;       ///< the state at the solution (when ok), with the solver's counts
+    Vec6 x = Vec6::Zero();  ///< the frame strains of the solution (when ok)
     std::string why;    ///< why not ok, in words
     bool stalled = false;  ///< Newton stalled (stalled_newton()), no domain error
   };

@@ -142,8 +142,8 @@ void settle_earlier_run(const std::string& dir, OutputFolder::Previous previous)
                                  : std::string()) +
                      ", or give --overwrite to replace them");
   }
-  // Remove the whole earlier run before this one writes anything, so that the
-  // folder never holds files of two runs.
+  // Remove every file of the run the folder holds before anything is written,
+  // so that the folder never holds files of two runs.
   for (const auto& name : run_output_names()) {
     std::error_code ec;
     fs::remove_all(fs::path(dir) / name, ec);

@@ -19,6 +19,8 @@ struct FrameSchur {
   PetscMat A, B, D, C;
   PetscKSP inner;
   std::vector<PetscVec> W;  // M⁻¹ B, one vector (particle layout) per frame column
+  std::vector<Vec> W_raw;   // the same, as PETSc takes them (VecMAXPY)
+  std::vector<PetscScalar> minus_s;  // apply(): −s, one per frame column
   PetscVec frame_work;      // frame layout: D y
   Eigen::MatrixXd S;
   Eigen::FullPivLU<Eigen::MatrixXd> S_lu;
@@ -72,6 +74,8 @@ PetscErrorCode set_up(PC pc) {
     PetscCall(KSPSetFromOptions(fs->inner));
     fs->W.resize(size_t(fs->m));
     for (auto& w : fs->W) PetscCall(MatCreateVecs(A, w.out(), nullptr));
+    for (auto& w : fs->W) fs->W_raw.push_back(w);
+    fs->minus_s.resize(size_t(fs->m));
     PetscCall(MatCreateVecs(C, nullptr, fs->frame_work.out()));
   }
   PetscCall(KSPSetOperators(fs->inner, A, A));
@@ -119,17 +123,16 @@ PetscErrorCode apply(PC pc, Vec r, Vec z) {
   PetscCall(VecGetSubVector(z, fs->particles, &za));
   PetscCall(KSPSolve(fs->inner, ra, za));  // y = M⁻¹ r_A
   PetscCall(VecRestoreSubVector(r, fs->particles, &ra));
+  // r_C − D y (frame layout), then on every rank.
   PetscCall(MatMult(fs->D, za, fs->frame_work));
-  Eigen::VectorXd dy, g;
-  PetscCall(broadcast_frame(*fs, fs->frame_work, &dy));
   PetscCall(VecGetSubVector(r, fs->frame, &rc));
-  PetscCall(broadcast_frame(*fs, rc, &g));
+  PetscCall(VecAYPX(fs->frame_work, -1.0, rc));
   PetscCall(VecRestoreSubVector(r, fs->frame, &rc));
-  const Eigen::VectorXd s = fs->S_lu.solve(g - dy);
-  std::vector<PetscScalar> minus_s(size_t(fs->m));
-  std::vector<Vec> w(size_t(fs->m));
-  for (PetscInt j = 0; j < fs->m; ++j) minus_s[size_t(j)] = -s[j], w[size_t(j)] = fs->W[size_t(j)];
-  PetscCall(VecMAXPY(za, fs->m, minus_s.data(), w.data()));  // y − W s
+  Eigen::VectorXd g;
+  PetscCall(broadcast_frame(*fs, fs->frame_work, &g));
+  const Eigen::VectorXd s = fs->S_lu.solve(g);
+  for (PetscInt j = 0; j < fs->m; ++j) fs->minus_s[size_t(j)] = -s[j];
+  PetscCall(VecMAXPY(za, fs->m, fs->minus_s.data(), fs->W_raw.data()));  // y − W s
   PetscCall(VecRestoreSubVector(z, fs->particles, &za));
   PetscCall(VecGetSubVector(z, fs->frame, &zc));
   PetscInt n = 0;

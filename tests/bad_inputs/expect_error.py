@@ -17,8 +17,9 @@ paths in the messages are the short relative ones written in EXPECT.
 """
 import os
 import shutil
-import subprocess
 import sys
+
+from run_case import run_case
 
 
 def main():
@@ -29,20 +30,7 @@ def main():
     if after_setup:
         args = args[1:]
     shutil.rmtree(outdir, ignore_errors=True)
-    # A serial run need not start Open MPI's runtime daemon: half the start-up
-    # time, which is most of the time of a case.
-    env = dict(os.environ)
-    env.setdefault("OMPI_MCA_ess_singleton_isolated", "1")
-    cmd = [exe] + args + ["-o", outdir]
-    try:
-        p = subprocess.run(cmd, capture_output=True, text=True, errors="replace", timeout=60,
-                           env=env)
-    except subprocess.TimeoutExpired:
-        sys.exit("FAIL: linkfem did not stop within 60 s: " + " ".join(cmd))
-    out = p.stdout + p.stderr
-    print("$ " + " ".join(cmd))
-    print(out, end="")
-    print("exit status", p.returncode)
+    p = run_case([exe] + args + ["-o", outdir], 60)
     failures = []
     if p.returncode != 1:
         failures.append("expected exit status 1 (input error), got %d" % p.returncode)

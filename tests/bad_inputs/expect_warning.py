@@ -9,8 +9,9 @@ name it where the command writes) exits with status 0 and prints
 """
 import os
 import shutil
-import subprocess
 import sys
+
+from run_case import run_case
 
 
 def main():
@@ -19,16 +20,7 @@ def main():
     exe, outdir, expect, args = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4:]
     shutil.rmtree(outdir, ignore_errors=True)
     os.makedirs(outdir)
-    env = dict(os.environ)
-    env.setdefault("OMPI_MCA_ess_singleton_isolated", "1")
-    cmd = [exe] + args
-    try:
-        p = subprocess.run(cmd, capture_output=True, text=True, errors="replace", timeout=120, env=env)
-    except subprocess.TimeoutExpired:
-        sys.exit("FAIL: linkfem did not stop within 120 s: " + " ".join(cmd))
-    print("$ " + " ".join(cmd))
-    print(p.stdout + p.stderr, end="")
-    print("exit status", p.returncode)
+    p = run_case([exe] + args, 120)
     failures = []
     if p.returncode != 0:
         failures.append("expected exit status 0 (accepted with a warning), got %d" % p.returncode)

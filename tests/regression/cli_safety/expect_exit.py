@@ -8,24 +8,17 @@ holds EXPECT, and stderr holds no PETSc traceback ("PETSC ERROR", the
 configure line) and at most a few lines: the message, not a dump.
 """
 import os
-import subprocess
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "bad_inputs"))
+from run_case import run_case  # noqa: E402
 
 
 def main():
     if len(sys.argv) < 4:
         sys.exit(__doc__)
     exe, status, expect, args = sys.argv[1], int(sys.argv[2]), sys.argv[3], sys.argv[4:]
-    env = dict(os.environ)
-    env.setdefault("OMPI_MCA_ess_singleton_isolated", "1")
-    cmd = [exe] + args
-    try:
-        p = subprocess.run(cmd, capture_output=True, text=True, errors="replace", timeout=120, env=env)
-    except subprocess.TimeoutExpired:
-        sys.exit("FAIL: linkfem did not stop within 120 s: " + " ".join(cmd))
-    print("$ " + " ".join(cmd))
-    print(p.stdout[-3000:] + p.stderr, end="")
-    print("exit status", p.returncode)
+    p = run_case([exe] + args, 120, stdout_chars=3000)
     failures = []
     if p.returncode != status:
         failures.append("expected exit status %d, got %d" % (status, p.returncode))
