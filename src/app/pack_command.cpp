@@ -15,6 +15,8 @@
 #include "app/commands.hpp"
 #include "packing/generator.hpp"
 #include "packing/packing_io.hpp"
+#include "packing/size_distribution.hpp"
+#include "util/bounded_read.hpp"
 #include "util/error.hpp"
 #include "util/memory_usage.hpp"
 #include "util/progress_line.hpp"
@@ -75,8 +77,11 @@ void check_memory(std::int64_t n) {
 struct PackArgs {
   GeneratorOptions opt;
   std::string out;
-  bool json = false, quiet = false, have_n = false, have_seed = false;
+  bool json = false, quiet = false, have_n = false, have_seed = false, have_radius = false;
 };
+
+/// Bytes read at most from a sieve table (far above any real one).
+constexpr size_t kMaxSieveTableBytes = size_t(16) << 20;
 
 CommandSpec pack_spec(PackArgs& a) {
   const GeneratorOptions d;
@@ -94,7 +99,20 @@ CommandSpec pack_spec(PackArgs& a) {
               if (sd < 0) throw InputError("pack: --seed must be >= 0");
               a.opt.seed = static_cast<std::uint64_t>(sd), a.have_seed = true;
             }},
-           {"--radius", "R", default_number(d.radius), "particle radius (length)", real("--radius", a.opt.radius)},
+           {"--radius", "R", default_number(d.radius), "particle radius (length)",
+            [&a](const std::string& v) { a.opt.radius = to_double("--radius", v.c_str()), a.have_radius = true; }},
+           {"--radii", "DIST", "equal",
+            "size distribution: 'uniform RMIN RMAX', 'lognormal MEDIAN SIGMA' (radii), 'fuller DMIN DMAX [Q]' "
+            "(diameters, Q 0.5), 'sieve FILE' (lines 'size passing', by volume); docs/packing.md",
+            [&a](const std::string& v) {
+              a.opt.radii = parse_radii_spec(v, "pack: --radii");
+              if (a.opt.radii.kind == SizeDistribution::Kind::sieve) {
+                const std::string path = a.opt.radii.sieve_file;
+                parse_sieve_table(read_bounded(path, kMaxSieveTableBytes, SourceLoc{"pack: --radii sieve", 0, 0}),
+                                  path, a.opt.radii);
+                check_size_distribution(a.opt.radii, "pack: --radii");
+              }
+            }},
            {"--out", "FILE", "required", "packing file to write ('# cell C C C', then 'x y z r')",
             [&a](const std::string& v) { a.out = v; }},
            {"--polydispersity", "P", default_number(d.polydispersity), "radii uniform in R(1 +- P), 0 <= P <= 0.3",
@@ -136,6 +154,10 @@ int pack_command(int argc, char** argv) {
     if (!have_n) throw InputError("pack: --n N is required");
     if (!have_seed) throw InputError("pack: --seed S is required");
     if (out.empty()) throw InputError("pack: --out FILE is required");
+    if (!opt.radii.equal() && args.have_radius)
+      throw InputError("pack: --radius and --radii exclude each other (the distribution gives the radii)");
+    if (!opt.radii.equal() && opt.polydispersity != 0)
+      throw InputError("pack: --polydispersity and --radii exclude each other (the distribution gives the radii)");
     check_output_file(out);
     check_memory(opt.n);
     // One live line on a terminal; every line the generator spaces out otherwise.

@@ -34,12 +34,18 @@ ParamSpec packing_spec() {
   s.integer("n", "number of particles to generate").min(2);
   s.integer("seed", "random seed of the generator").min(0).value(1);
   s.real("radius", "particle radius R of the generated packing").positive().value(1.0);
+  s.string("radii", "size distribution of the generated packing: \"uniform RMIN RMAX\", \"lognormal MEDIAN "
+                    "SIGMA\", \"fuller DMIN DMAX [Q]\", \"sieve FILE\" (docs/packing.md)");
   s.check([](const ParamValues& v) {
     if (v.given("file") == v.flag("generate"))
       throw v.error("", "expected exactly one of 'file \"PATH\"' or 'generate n N ...'");
     if (v.flag("generate") && !v.given("n")) throw v.error("", "'generate' needs 'n N'");
     if (v.given("file") && (v.given("n") || v.given("seed") || v.given("radius")))
       throw v.error("", "'n', 'seed' and 'radius' belong to 'generate', not to 'file'");
+    if (v.given("file") && v.given("radii"))
+      throw v.error("radii", "'radii' belongs to 'generate', not to 'file' (a packing file gives its radii)");
+    if (v.given("radius") && v.given("radii"))
+      throw v.error("radii", "'radius' and 'radii' exclude each other (the distribution gives the radii)");
   });
   return s;
 }
@@ -108,7 +114,7 @@ RecordDoc model_record_doc(const std::string& keyword) {
     d.doc = "Sides of the periodic cell (length); one value is a cube. Optional when the packing file has a "
             "'# cell' line.";
   } else if (keyword == "Packing") {
-    d.form = "Packing file \"PATH\" | Packing generate n N [seed S] [radius R]";
+    d.form = "Packing file \"PATH\" | Packing generate n N [seed S] [radius R | radii \"DIST\"]";
     d.doc = "The particles: a packing file (relative to the deck) or a jammed packing made by the generator "
             "(docs/packing.md).";
     d.types = {{"", packing_spec()}};
@@ -323,8 +329,26 @@ ModelInput read_model_input(const Deck& deck, const TextFileReader& read_file, b
              "double precision); rescale the lengths, e.g. to R = 1";
         throw v.error("radius", m.str());
       }
+      if (v.given("radii")) {
+        try {
+          opt.radii = parse_radii_spec(v.string("radii"), "radii");
+        } catch (const InputError& e) {
+          throw v.error("radii", e.message());
+        }
+        // The table is read where the packing is made (rank 0), relative to the deck.
+        if (opt.radii.kind == SizeDistribution::Kind::sieve && load_packing) {
+          const std::string path = resolve_path(in.deck_dir, opt.radii.sieve_file);
+          parse_sieve_table(read_file(path, v.loc("radii")), path, opt.radii);
+          try {
+            check_size_distribution(opt.radii, "radii");
+          } catch (const InputError& e) {
+            throw v.error("radii", e.message());
+          }
+        }
+      }
       if (load_packing) in.packing = generate_packing(opt);
-      in.packing_source = "generated (n " + std::to_string(opt.n) + ", seed " + std::to_string(opt.seed) + ")";
+      in.packing_source = "generated (n " + std::to_string(opt.n) + ", seed " + std::to_string(opt.seed) +
+                          (opt.radii.equal() ? "" : ", radii " + opt.radii.describe()) + ")";
     }
   } else if (!particles.empty()) {
     if (!cell) throw InputError(particles.front().second.record_loc(), "Particle records need a Cell record");

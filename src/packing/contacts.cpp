@@ -38,7 +38,7 @@ std::vector<bool> find_rattlers(std::size_t n,
   return rattler;
 }
 
-ContactStats contact_stats(const Packing& p, double touch_tol, int threads) {
+ContactStats contact_stats(const Packing& p, double touch_tol, int threads, ContactNetwork* network) {
   ContactStats st;
   const std::size_t n = p.size();
   st.particles = static_cast<std::int64_t>(n);
@@ -84,6 +84,7 @@ ContactStats contact_stats(const Packing& p, double touch_tol, int threads) {
   st.rattlers = std::count(rattler.begin(), rattler.end(), true);
   const std::int64_t others = st.particles - st.rattlers;
   st.z_nonrattler = others > 0 ? 2.0 * kept / others : 0.0;
+  if (network) network->pairs = std::move(pairs), network->rattler = rattler;
   return st;
 }
 

@@ -26,12 +26,20 @@ struct ContactStats {
   std::vector<GapBin> gaps;        ///< decade bins of d/(r_i+r_j) − 1 over the contacts
 };
 
+/// The contact network behind ContactStats: the pairs (i < j) and which
+/// particles are rattlers.
+struct ContactNetwork {
+  std::vector<std::pair<std::int32_t, std::int32_t>> pairs;
+  std::vector<bool> rattler;
+};
+
 /// Contacts with the tolerance `touch_tol` on the relative gap (0: only
 /// touching or overlapping pairs). Rattlers are particles with fewer than
 /// d + 1 = 4 contacts, removed one after another until every remaining
 /// particle has at least 4 (their removal can make new rattlers). Periodic
 /// minimum image; requires 2 r_max (1 + touch_tol) below half the cell.
-ContactStats contact_stats(const Packing& p, double touch_tol, int threads = 1);
+/// `network` (may be null) receives the pairs and the rattlers.
+ContactStats contact_stats(const Packing& p, double touch_tol, int threads = 1, ContactNetwork* network = nullptr);
 
 /// Indices of the rattlers of a contact network given as pairs (i, j).
 std::vector<bool> find_rattlers(std::size_t n, const std::vector<std::pair<std::int32_t, std::int32_t>>& pairs);

@@ -74,8 +74,8 @@ FireResult fire_minimize(SoftSpheres& s, const FireOptions& opt) {
       }
       block_max[b] = mx;
     });
-    // A pair listed apart by more than 2 r_max + skin cannot overlap until some
-    // particle has moved skin/2.
+    // A pair listed apart by more than r_i + r_j + skin (or the one cutoff
+    // 2 r_max + skin) cannot overlap until some particle has moved skin/2.
     const double max_disp = std::sqrt(*std::max_element(block_max.begin(), block_max.end()));
     if (2 * max_disp > s.skin) s.rebuild();
   }

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <numeric>
 #include <sstream>
 #include <thread>
 
@@ -42,6 +43,10 @@ void check_options(const GeneratorOptions& o) {
   if (!(o.force_tol > 0 && o.force_tol < 0.1)) bad("pack: force_tol must be in (0, 0.1)");
   if (o.threads < 0) bad("pack: threads must be >= 0");
   if (o.max_final_iterations < 1) bad("pack: max_final_iterations must be >= 1");
+  if (!o.radii.equal()) {
+    if (o.polydispersity != 0) bad("pack: polydispersity and a size distribution ('radii') exclude each other");
+    check_size_distribution(o.radii, "pack: radii");
+  }
 }
 
 /// A kept state. The radii are kept with the centres because the particles
@@ -71,7 +76,18 @@ Packing generate_packing(const GeneratorOptions& opt, GeneratorReport* report) {
   SoftSpheres s;
   s.threads = threads;
   s.r.resize(n);
-  for (auto& ri : s.r) ri = 0.5 * (1 + opt.polydispersity * (2 * rng.uniform() - 1));
+  // Internal lengths are in mean diameters. A size distribution's radii are
+  // divided by a power of two near the mean diameter, so that the written
+  // radii are exactly the sampled ones.
+  double unit = 2 * opt.radius;
+  if (opt.radii.equal()) {
+    for (auto& ri : s.r) ri = 0.5 * (1 + opt.polydispersity * (2 * rng.uniform() - 1));
+  } else {
+    double sum = 0;
+    for (auto& ri : s.r) sum += ri = opt.radii.sample_radius(rng);
+    unit = std::exp2(std::round(std::log2(2 * sum / n)));
+    for (auto& ri : s.r) ri /= unit;
+  }
   double vs = 0;
   for (double ri : s.r) vs += 4.0 / 3.0 * M_PI * ri * ri * ri;
   const double side = std::cbrt(vs / opt.phi_start);
@@ -231,7 +247,6 @@ Packing generate_packing(const GeneratorOptions& opt, GeneratorReport* report) {
   const GeneratorStage hi_stage = saved.back().stage;
 
   // 3. To the user's length unit (mean diameter 1 → 2R), cell [0, C).
-  const double unit = 2 * opt.radius;
   Packing p;
   p.cell = s.box * unit;
   p.x.resize(n);
@@ -248,7 +263,8 @@ Packing generate_packing(const GeneratorOptions& opt, GeneratorReport* report) {
     p.r[i] = s.r[i] * unit;
   }
   rep.phi_jammed = p.packing_fraction();
-  rep.jammed = contact_stats(p, 0.0, threads);
+  ContactNetwork jammed_network;
+  rep.jammed = contact_stats(p, 0.0, threads, &jammed_network);
   rep.energy_per_particle = hi_stage.energy_per_particle;
   rep.force_residual = hi_stage.force_residual;
   rep.converged = hi_stage.converged;
@@ -280,7 +296,11 @@ Packing generate_packing(const GeneratorOptions& opt, GeneratorReport* report) {
   rep.touching = contact_stats(p, rep.touch_tol, threads);
   rep.n = opt.n;
   rep.seed = opt.seed;
-  rep.radius = opt.radius;
+  rep.radius = opt.radii.equal() ? opt.radius : std::accumulate(p.r.begin(), p.r.end(), 0.0) / n;
+  rep.radii = opt.radii.describe();
+  rep.r_min = *std::min_element(p.r.begin(), p.r.end());
+  rep.r_max = *std::max_element(p.r.begin(), p.r.end());
+  rep.classes = size_class_stats(p, size_class_edges(opt.radii, p.r), jammed_network);
   rep.phi = p.packing_fraction();
   rep.cell = p.cell[0];
   rep.list_builds = s.builds;
@@ -340,6 +360,14 @@ std::string report_to_json(const GeneratorReport& r) {
       << ", \"converged\": " << (s.converged ? "true" : "false") << ", \"strict\": " << (s.strict ? "true" : "false")
       << "}";
   }
+  o << "],\n  \"radii\": \"" << r.radii << "\",\n  \"r_min\": " << r.r_min << ",\n  \"r_max\": " << r.r_max
+    << ",\n  \"size_classes\": [";
+  for (size_t k = 0; k < r.classes.size(); ++k) {
+    const auto& c = r.classes[k];
+    o << (k ? ", " : "") << "{\"r_lo\": " << c.r_lo << ", \"r_hi\": " << c.r_hi << ", \"count\": " << c.count
+      << ", \"phi\": " << c.phi << ", \"z\": " << c.z << ", \"rattlers\": " << c.rattlers
+      << ", \"z_nonrattler\": " << c.z_nonrattler << "}";
+  }
   o << "],\n";
   json_contacts(o, "jammed_contacts", r.jammed, false);
   json_contacts(o, "touching_contacts", r.touching, true);
@@ -366,7 +394,20 @@ std::string report_summary(const GeneratorReport& r) {
       r.converged ? "converged" : "iteration limit", t.mean_overlap,
       t.max_overlap, r.cleanup_scale - 1, r.touch_tol, static_cast<long long>(t.contacts),
       t.z_nonrattler, r.wall_s, r.threads, r.threads == 1 ? "" : "s", r.cpu_s);
-  return buf;
+  std::string out = buf;
+  if (r.classes.size() > 1) {
+    std::snprintf(buf, sizeof buf, "  radii: %s, %.6g to %.6g (mean %.6g)\n", r.radii.c_str(), r.r_min, r.r_max,
+                  r.radius);
+    out += buf;
+    out += "  size class (radius)        count      phi   z at jamming  rattlers  z without rattlers\n";
+    for (const auto& c : r.classes) {
+      std::snprintf(buf, sizeof buf, "  [%9.4g, %9.4g] %10lld %8.5f %14.4f %8.2f %% %19.4f\n", c.r_lo, c.r_hi,
+                    static_cast<long long>(c.count), c.phi, c.z, c.count ? 100.0 * c.rattlers / c.count : 0.0,
+                    c.z_nonrattler);
+      out += buf;
+    }
+  }
+  return out;
 }
 
 }  // namespace linkfem

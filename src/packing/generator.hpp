@@ -11,6 +11,8 @@
 
 #include "packing/contacts.hpp"
 #include "packing/packing.hpp"
+#include "packing/size_classes.hpp"
+#include "packing/size_distribution.hpp"
 
 namespace linkfem {
 
@@ -19,6 +21,9 @@ struct GeneratorOptions {
   std::uint64_t seed = 1;         ///< random seed: same seed and n → same packing, bit for bit
   double radius = 1.0;            ///< mean radius R (length unit of the packing)
   double polydispersity = 0.0;    ///< radii uniform in R(1 ± p), 0 <= p <= 0.3
+  /// Radii from a size distribution (then `radius` and `polydispersity` are
+  /// not used); equal: radius R(1 ± p) as above.
+  SizeDistribution radii;
   double phi_start = 0.70;        ///< φ of the random start (above jamming)
   double overlap_target = 3e-4;   ///< stop when the mean overlap / R of the contacts is below this
   double max_overlap = 1e-3;      ///< clean-up: largest overlap / R left in the written packing
@@ -52,7 +57,10 @@ struct GeneratorStage {
 struct GeneratorReport {
   std::int64_t n = 0;
   std::uint64_t seed = 0;
-  double radius = 0;
+  double radius = 0;               ///< R, or the mean radius of a size distribution
+  std::string radii = "equal";     ///< the size distribution (SizeDistribution::describe)
+  double r_min = 0, r_max = 0;     ///< smallest and largest radius of the packing
+  std::vector<SizeClass> classes;  ///< φ (after clean-up) and contacts at jamming per size class
   double phi = 0;                  ///< of the written packing (after clean-up)
   double phi_jammed = 0;           ///< of the accepted jammed state (before clean-up)
   double cell = 0;                 ///< cell side C (cube)

@@ -11,7 +11,7 @@
 namespace linkfem {
 
 void NeighborList::build(const std::vector<Eigen::Vector3d>& x, const Eigen::Vector3d& box,
-                         double rc, int threads) {
+                         double rc, int threads, const std::vector<double>* radii, double skin) {
   if (!(rc < 0.5 * box.minCoeff()))
     throw std::logic_error("NeighborList: cutoff must be below half the box");
   cutoff = rc;
@@ -57,12 +57,21 @@ void NeighborList::build(const std::vector<Eigen::Vector3d>& x, const Eigen::Vec
   // tested against one shifted centre, from positions copied in cell order
   // (contiguous loads). Otherwise the image is found per candidate.
   const bool wide = nc[0] >= 3 && nc[1] >= 3 && nc[2] >= 3;
-  std::vector<double> cxs, cys, czs;
+  std::vector<double> cxs, cys, czs, crs;
   if (wide) {
     cxs.resize(n), cys.resize(n), czs.resize(n);
     for (std::size_t m = 0; m < n; ++m)
       cxs[m] = x[members[m]][0], cys[m] = x[members[m]][1], czs[m] = x[members[m]][2];
+    if (radii) {
+      crs.resize(n);
+      for (std::size_t m = 0; m < n; ++m) crs[m] = (*radii)[members[m]];
+    }
   }
+  // The squared listing distance of i and its candidate j.
+  auto reach2 = [&](std::size_t i, double rj) {
+    const double c = (*radii)[i] + rj + skin;
+    return c * c;
+  };
   const std::array<Eigen::Vector3d, 27> shifts = image_shifts(box);
   auto visit = [&](std::size_t i, auto&& emit) {
     const std::int64_t c = cell_of[i];
@@ -81,7 +90,8 @@ void NeighborList::build(const std::vector<Eigen::Vector3d>& x, const Eigen::Vec
         const Eigen::Vector3d xi = x[i] - shifts[code];  // x_j + shift − x_i = x_j − xi
         for (std::int64_t m = m0; m < m1; ++m) {
           const double dx = cxs[m] - xi[0], dy = cys[m] - xi[1], dz = czs[m] - xi[2];
-          if (dx * dx + dy * dy + dz * dz < rc2 && static_cast<std::size_t>(members[m]) != i)
+          const double d2 = dx * dx + dy * dy + dz * dz;
+          if (d2 < rc2 && static_cast<std::size_t>(members[m]) != i && (!radii || d2 < reach2(i, crs[m])))
             emit(members[m], static_cast<std::uint8_t>(code));
         }
       };
@@ -125,7 +135,7 @@ void NeighborList::build(const std::vector<Eigen::Vector3d>& x, const Eigen::Vec
               d2 += dk * dk;
               code = 3 * code + 1 - static_cast<int>(nk);
             }
-            if (d2 < rc2) emit(j, static_cast<std::uint8_t>(code));
+            if (d2 < rc2 && (!radii || d2 < reach2(i, (*radii)[j]))) emit(j, static_cast<std::uint8_t>(code));
           }
         }
   };

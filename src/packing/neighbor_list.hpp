@@ -26,8 +26,13 @@ struct NeighborList {
   /// Build for positions `x` in the periodic box [0, box) (positions must be
   /// wrapped into the box). Requires cutoff < min(box)/2 so that the minimum
   /// image is the only image in range. `threads` only changes the speed.
+  ///
+  /// With `radii`, a pair is listed only within r_i + r_j + skin (cutoff must
+  /// be at least 2 r_max + skin: it sizes the cells). With unequal sizes this
+  /// keeps the small particles' lists short: at a size ratio 4 a cutoff of
+  /// 2 r_max + skin would list ~8 times the pairs that can touch.
   void build(const std::vector<Eigen::Vector3d>& x, const Eigen::Vector3d& box, double cutoff,
-             int threads);
+             int threads, const std::vector<double>* radii = nullptr, double skin = 0);
 };
 
 /// The 27 image shifts (−1, 0, 1)·box per axis, indexed by the codes of

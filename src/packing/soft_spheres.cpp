@@ -21,7 +21,8 @@ void SoftSpheres::rebuild() {
       x[i][k] -= box[k] * std::floor(x[i][k] / box[k]);
       if (x[i][k] >= box[k]) x[i][k] = 0;  // −tiny wrapped to exactly box
     }
-  const double rmax = *std::max_element(r.begin(), r.end());
+  const auto [rmin_it, rmax_it] = std::minmax_element(r.begin(), r.end());
+  const double rmax = *rmax_it;
   if (reorder_every > 0 && builds % reorder_every == 0) {
     const std::vector<std::int32_t> order = morton_order(x, box, 2 * rmax + skin);
     auto permute = [&](auto& a) {
@@ -34,7 +35,9 @@ void SoftSpheres::rebuild() {
     if (v.size() == n) permute(v);
     if (f.size() == n) permute(f);
   }
-  list.build(x, box, 2 * rmax + skin, threads);
+  // Unequal radii: each pair within r_i + r_j + skin (equal radii: the same
+  // pairs as the one cutoff, found without the per-pair test).
+  list.build(x, box, 2 * rmax + skin, threads, *rmin_it < rmax ? &r : nullptr, skin);
   x_at_build = x;
   ++builds;
 }

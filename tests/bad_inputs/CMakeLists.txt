@@ -189,6 +189,15 @@ linkfem_bad_input(pk_binary "packings/binary.txt:3:1: file does not look like a 
 linkfem_bad_input(pk_five_columns "packings/five_columns.txt:3:1: expected 4 numbers 'x y z r', found 5 words")
 linkfem_bad_input(pk_nan_cell "packings/nan_cell.txt:1:10: cell side Cy is not finite ('nan')")
 
+# ---- size distributions of the generator (Packing generate ... radii "...")
+linkfem_bad_input(radii_unknown "decks/radii_unknown.in:3:31: Packing: radii: unknown distribution 'gauss' (expected 'uniform RMIN RMAX'")
+linkfem_bad_input(radii_negative "decks/radii_negative.in:3:31: Packing: radii: uniform: rmin must be positive and finite, got -1")
+linkfem_bad_input(radii_min_above_max "decks/radii_min_above_max.in:3:31: Packing: radii: uniform: rmin 2 is larger than rmax 1")
+linkfem_bad_input(radii_and_radius "decks/radii_and_radius.in:3:40: Packing: 'radius' and 'radii' exclude each other")
+linkfem_bad_input(radii_sieve_bad_table "packings/sieve_decreasing.txt:4:1: sizes must increase: 2 follows 4 (line 3)")
+linkfem_bad_input(radii_sieve_missing
+  "decks/radii_sieve_missing.in:3:31: cannot open 'packings/no_such_sieve.txt': No such file or directory")
+
 # ---- geometry out of the range double precision can hold (products of three lengths)
 linkfem_bad_input(geometry_huge
   "decks/geometry_huge.in:4:1: the cell sides (4e+110, 4e+110, 4e+110) of the Cell and Particle records lie outside [1e-100, 1e+100]: coordinates out of range")
@@ -220,6 +229,7 @@ endfunction()
 linkfem_warning_deck(warn_overlap "particles 4 and 13 (input indices) overlap by 0.3 R")
 linkfem_warning_deck(warn_nearly_coincident "particles 13 and 27 (input indices) are only 1e-06 R apart")
 linkfem_warning_deck(warn_unequal_radii "the radii range from 1 to 1.02 (ratio 1.02)")
+linkfem_warning_deck(warn_generated_sieve "the radii range from 0.502403 to 0.993166 (ratio 1.977)")
 linkfem_warning_deck(warn_peak_first_step "the peak is at step 1, the first step")
 linkfem_warning(warn_pack_not_converged "pack: the final relaxation stopped at its iteration limit"
   pack --n 64 --seed 1 --max-iterations 10 --out ${CMAKE_CURRENT_BINARY_DIR}/out/warn_pack_not_converged/p.txt)

@@ -3,6 +3,7 @@
 // trip, and the jamming end point (isostatic contacts).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "packing/generator.hpp"
@@ -14,8 +15,10 @@ using namespace linkfem;
 namespace {
 
 /// Pairs (i < j, every periodic image k ∈ {−1, 0, 1}³) with centre distance
-/// L <= limit. Valid while limit < C (images beyond the first are farther).
-std::int64_t brute_pairs(const Packing& p, double limit) {
+/// L <= limit, or with `tol`: L <= (r_i + r_j)(1 + tol) (the contacts of
+/// unequal spheres). Valid while the limit is below C (images beyond the
+/// first are farther).
+std::int64_t brute_pairs(const Packing& p, double limit, double tol = -1) {
   std::int64_t count = 0;
   for (size_t i = 0; i < p.size(); ++i)
     for (size_t j = i + 1; j < p.size(); ++j)
@@ -23,7 +26,7 @@ std::int64_t brute_pairs(const Packing& p, double limit) {
         for (int b = -1; b <= 1; ++b)
           for (int c = -1; c <= 1; ++c) {
             const Eigen::Vector3d shift(a * p.cell[0], b * p.cell[1], c * p.cell[2]);
-            if ((p.x[j] + shift - p.x[i]).norm() <= limit) ++count;
+            if ((p.x[j] + shift - p.x[i]).norm() <= (tol < 0 ? limit : (p.r[i] + p.r[j]) * (1 + tol))) ++count;
           }
   return count;
 }
@@ -140,5 +143,71 @@ TEST(PackingGenerator, BadOptionsAreInputErrors) {
   EXPECT_THROW(generate_packing(o), InputError);
   o = small(1);
   o.polydispersity = 0.5;
+  EXPECT_THROW(generate_packing(o), InputError);
+}
+
+TEST(PackingGenerator, FullerPackingIsJammedCleanAndDeterministic) {
+  GeneratorOptions o = small(4);
+  o.n = 300;
+  o.radii = parse_radii_spec("fuller 1 4", "test");
+  GeneratorReport rep;
+  const Packing p = generate_packing(o, &rep);
+  ASSERT_EQ(p.size(), 300u);
+  // The written radii are exactly the sampled ones (the first draws of the seed's stream).
+  PackingRng rng(4);
+  std::vector<double> drawn(300), written = p.r;
+  for (auto& r : drawn) r = o.radii.sample_radius(rng);
+  std::sort(drawn.begin(), drawn.end());
+  std::sort(written.begin(), written.end());
+  EXPECT_EQ(drawn, written);
+  EXPECT_GE(written.front(), 0.5);
+  EXPECT_LE(written.back(), 2.0);
+  EXPECT_GT(written.back() / written.front(), 3);  // the size ratio is used
+  // φ = Σ (4/3)π r³ / C³, here, against the report; the classes add up to it.
+  double vs = 0;
+  for (double r : p.r) vs += 4.0 / 3.0 * M_PI * r * r * r;
+  EXPECT_NEAR(rep.phi, vs / p.cell.prod(), 1e-14);
+  ASSERT_EQ(rep.classes.size(), 4u);
+  double phi_sum = 0, contacts2 = 0;
+  std::int64_t count = 0;
+  for (const auto& c : rep.classes) {
+    double v = 0;
+    std::int64_t m = 0;
+    for (double r : p.r)
+      if (r >= c.r_lo && (r < c.r_hi || (&c == &rep.classes.back() && r <= c.r_hi)))
+        v += 4.0 / 3.0 * M_PI * r * r * r, ++m;
+    EXPECT_EQ(c.count, m);
+    EXPECT_NEAR(c.phi, v / p.cell.prod(), 1e-14);
+    phi_sum += c.phi, count += c.count, contacts2 += c.z * c.count;
+  }
+  EXPECT_EQ(count, 300);
+  EXPECT_NEAR(phi_sum, rep.phi, 1e-14);
+  EXPECT_NEAR(contacts2, 2.0 * rep.jammed.contacts, 1e-9);
+  // Small spheres fill the gaps of the large ones: denser than equal spheres'
+  // random close packing, and the large ones carry more contacts.
+  EXPECT_GT(rep.phi, 0.655);
+  EXPECT_LT(rep.phi, 0.75);
+  EXPECT_GT(rep.classes.back().z, rep.classes.front().z + 3);
+  // Overlaps: every pair at d >= (r_i + r_j)(1 − 5e-4), i.e. overlap/R_ij <= 1e-3.
+  const double ratio = brute_min_ratio(p);
+  EXPECT_GE(ratio, 1 - 0.5e-3 - 1e-12);
+  EXPECT_NEAR(ratio, rep.touching.min_distance_ratio, 1e-12);
+  EXPECT_EQ(brute_pairs(p, 0, 1e-3), rep.touching.contacts);
+  // Jammed: the non-rattlers' network near isostatic (N_c >= 3(N' − 1) + 1),
+  // within the residual the bounded final relaxation leaves.
+  const double others = 300.0 - rep.jammed.rattlers;
+  EXPECT_GE(rep.jammed.z_nonrattler, 6 - 4 / others - 0.15);
+  EXPECT_LT(rep.jammed.z_nonrattler, 6.4);
+  // Same seed, same bits.
+  const Packing q = generate_packing(o);
+  EXPECT_EQ(q.cell, p.cell);
+  EXPECT_EQ(q.r, p.r);
+  for (size_t i = 0; i < p.size(); ++i) ASSERT_EQ(q.x[i], p.x[i]) << i;
+}
+
+TEST(PackingGenerator, SizeDistributionExcludesPolydispersity) {
+  GeneratorOptions o = small(1);
+  o.radii = parse_radii_spec("uniform 0.5 1", "test");
+  o.polydispersity = 0.1;
   EXPECT_THROW(generate_packing(o), InputError);
 }

@@ -73,4 +73,34 @@ for args, msg in ((["--n", "abc", "--seed", "1", "--out", b], "expects an intege
     bad = subprocess.run([exe, "pack", *args], capture_output=True, text=True, timeout=30)
     check(bad.returncode == 1 and msg in bad.stderr, "bad arguments %s: exit 1 and '%s'" % (args, msg))
 
+# A Fuller grading (diameters 0.5 to 2, q = 0.5), checked from the file alone.
+c = os.path.join(work, "pack_fuller.txt")
+run = subprocess.run([exe, "pack", "--n", "200", "--seed", "3", "--radii", "fuller 0.5 2", "--out", c,
+                      "--json", "--quiet"], capture_output=True, text=True, timeout=100)
+check(run.returncode == 0, "linkfem pack --radii 'fuller 0.5 2' exits with 0 (stderr: %s)" % run.stderr.strip()[-300:])
+rep = json.loads(run.stdout)
+with open(c) as f:
+    cell = np.array([float(v) for v in f.readline().split()[2:]])
+data = np.loadtxt(c, comments="#")
+x, r = data[:, :3], data[:, 3]
+check(r.min() >= 0.25 and r.max() <= 1.0 and r.max() / r.min() > 3, "radii in [0.25, 1], size ratio %.2f" % (r.max() / r.min()))
+phi = 4.0 / 3.0 * np.pi * np.sum(r ** 3) / np.prod(cell)
+check(abs(phi - rep["phi"]) < 1e-9, "fuller: phi from the file %.10f = reported %.10f" % (phi, rep["phi"]))
+classes = rep["size_classes"]
+check(sum(k["count"] for k in classes) == 200 and abs(sum(k["phi"] for k in classes) - phi) < 1e-9,
+      "fuller: the %d size classes hold the 200 particles and add up to phi" % len(classes))
+d = x[:, None, :] - x[None, :, :]
+d -= cell * np.round(d / cell)
+ratio = np.sqrt((d ** 2).sum(-1))[iu] / (r[:, None] + r[None, :])[iu]
+check(ratio.min() >= 1 - 0.5e-3 - 1e-12, "fuller: no overlap beyond 1e-3 R_ij (min d/(r_i + r_j) = %.8f)" % ratio.min())
+
+for args, msg in ((["--radii", "gauss 1 2"], "pack: --radii: unknown distribution 'gauss'"),
+                  (["--radii", "uniform 2 1"], "pack: --radii: uniform: rmin 2 is larger than rmax 1"),
+                  (["--radii", "uniform -1 1"], "rmin must be positive and finite, got -1"),
+                  (["--radii", "uniform 0.5 1", "--radius", "2"], "--radius and --radii exclude each other"),
+                  (["--radii", "sieve " + os.path.join(work, "none.txt")], "cannot open")):
+    bad = subprocess.run([exe, "pack", "--n", "200", "--seed", "1", "--out", b, *args], capture_output=True,
+                         text=True, timeout=30)
+    check(bad.returncode == 1 and msg in bad.stderr, "bad arguments %s: exit 1 and '%s'" % (args, msg))
+
 sys.exit(1 if failures else 0)
