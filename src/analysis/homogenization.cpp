@@ -17,6 +17,7 @@
 #include "fem/nonfinite.hpp"
 #include "util/error.hpp"
 #include "util/memory_usage.hpp"
+#include "util/linkfem_option.hpp"
 
 namespace linkfem {
 
@@ -61,11 +62,8 @@ HomogenizationResult homogenize(const Model& model, const std::function<void(con
 HomogenizationResult homogenize(const Model& model, HomogenizationOperators& ops,
                                 const std::function<void(const std::string&)>& progress) {
   // The options read first, so that a malformed value stops the run before its work.
-  // Counting needs a sparse LDLᵀ factorisation (O(N²) in 3D): on by default for small cells.
-  PetscBool count = model.n_nodes() * kDofsPerNode <= 3000 ? PETSC_TRUE : PETSC_FALSE;
-  LF_PETSC(PetscOptionsGetBool(nullptr, nullptr, "-linkfem_count_modes", &count, nullptr));
-  PetscBool bound = PETSC_FALSE;
-  LF_PETSC(PetscOptionsGetBool(nullptr, nullptr, "-linkfem_hardware_bound", &bound, nullptr));
+  const bool count = read_option(opts::count_modes, model.n_nodes() * kDofsPerNode);
+  const bool bound = read_option(opts::hardware_bound);
   HomogenizationResult res;
   auto tic = MPI_Wtime();
   const double t_begin = tic;

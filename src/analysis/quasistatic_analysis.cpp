@@ -26,6 +26,7 @@
 #include "util/collective_error.hpp"
 #include "util/shell_quote.hpp"
 #include "util/warnings.hpp"
+#include "util/linkfem_option.hpp"
 
 namespace linkfem {
 
@@ -187,8 +188,7 @@ class QuasiStaticRunner : public AnalysisRunner {
                          "by an older linkfem)");
       solver.restore(c.progress, c.xc, c.xp, c.history, c.previous_history);
     }
-    PetscInt stop_after = 0;
-    PetscOptionsGetInt(nullptr, nullptr, "-linkfem_stop_after_step", &stop_after, nullptr);
+    const PetscInt stop_after = read_option(opts::stop_after_step).value_or(0);  // 0: never
     Hdf5Results h5(ctx.model, (out / "results.h5").string(), ctx.input.deck_text, ctx.input.deck_path, resume_step);
     const std::string checkpoint = (out / "checkpoint.h5").string();
     long last_checkpoint = resume_step;

@@ -16,6 +16,7 @@
 #include "model/build_model.hpp"
 #include "output/json.hpp"
 #include "util/error.hpp"
+#include "util/linkfem_option.hpp"
 
 namespace linkfem {
 
@@ -272,9 +273,7 @@ std::string default_cache_dir(const std::string& csv) {
 }
 
 void apply_sweep_petsc_options(SweepOptions& opt) {
-  PetscBool reuse = opt.reuse ? PETSC_TRUE : PETSC_FALSE;
-  LF_PETSC(PetscOptionsGetBool(nullptr, nullptr, "-linkfem_sweep_reuse", &reuse, nullptr));
-  opt.reuse = reuse == PETSC_TRUE;
+  opt.reuse = read_option(opts::sweep_reuse);
   PetscBool set = PETSC_FALSE;
   LF_PETSC(PetscOptionsHasName(nullptr, nullptr, "-linkfem_count_modes", &set));
   if (!set) LF_PETSC(PetscOptionsSetValue(nullptr, "-linkfem_count_modes", opt.count_modes ? "true" : "false"));

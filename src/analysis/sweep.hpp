@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "util/linkfem_option.hpp"
+
 namespace linkfem {
 
 struct SweepOptions {
@@ -28,7 +30,7 @@ struct SweepOptions {
   std::string cache_dir;                  ///< generated packings are kept here
   int threads = 0;                        ///< generator threads
   bool count_modes = false;               ///< count zero-energy modes in every run (slow)
-  bool reuse = true;                      ///< reuse matrices and solver set-up across k_S/k_N
+  bool reuse = opts::sweep_reuse.fallback;  ///< reuse matrices and solver set-up across k_S/k_N
   std::function<void(const std::string&)> progress;  ///< progress / skip lines (root only); may be null
 };
 
@@ -47,7 +49,7 @@ SweepSummary run_sweep(const SweepOptions& opt, MPI_Comm comm);
 std::string default_cache_dir(const std::string& csv);
 
 /// The PETSc options that steer a sweep, applied by both front ends before
-/// run_sweep: -linkfem_sweep_reuse B overrides opt.reuse; opt.count_modes sets
+/// run_sweep: -linkfem_sweep_reuse sets opt.reuse (its declared default without it); opt.count_modes sets
 /// -linkfem_count_modes (read by homogenize()) unless that option is given.
 void apply_sweep_petsc_options(SweepOptions& opt);
 

@@ -1,9 +1,8 @@
 #pragma once
-/// LinkFEM's own PETSc-style options (-linkfem_*): the one table of their names,
-/// kinds and ranges, checked before any work so that a misspelt name or a value
-/// out of range (-1, nan, 1e300) stops the run at once instead of making it
-/// diverge later. The components read them where they are used; this table
-/// only guarantees that whatever they read is valid.
+/// LinkFEM's own PETSc-style options (-linkfem_*, declared in
+/// util/linkfem_option.hpp) on a command line: checked before any work, so that
+/// a misspelt name or a value out of range (-1, nan, 1e300) stops the run at
+/// once instead of making it diverge later; and their table for the reference.
 #include <string>
 #include <vector>
 

@@ -22,6 +22,7 @@
 #include "util/collective_error.hpp"
 #include "util/memory_usage.hpp"
 #include "util/shell_quote.hpp"
+#include "util/linkfem_option.hpp"
 
 namespace linkfem {
 
@@ -171,10 +172,7 @@ OutputChoice choose_output(const CommandLine& cl, const ModelInput& input, const
 
 /// -linkfem_partition metis|ptscotch|contiguous (default metis).
 PartitionMethod partition_method_from_options() {
-  char value[64] = "metis";
-  PetscBool set = PETSC_FALSE;
-  PetscOptionsGetString(nullptr, nullptr, "-linkfem_partition", value, sizeof value, &set);
-  const std::string v = value;
+  const std::string v = read_option(opts::partition);
   if (v == "metis") return PartitionMethod::Metis;
   if (v == "contiguous") return PartitionMethod::Contiguous;
   if (v == "ptscotch") return PartitionMethod::PTScotch;

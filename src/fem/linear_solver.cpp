@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "fem/nonfinite.hpp"
+#include "util/linkfem_option.hpp"
 
 namespace linkfem {
 
@@ -426,9 +427,7 @@ std::vector<Index> mechanism_particles(const Model& m, KSP ksp, const Constraint
 }
 
 double stabilization_from_options() {
-  PetscReal eps = 1e-8;
-  LF_PETSC(PetscOptionsGetReal(nullptr, nullptr, "-linkfem_stabilization", &eps, nullptr));
-  return eps;
+  return read_option(opts::stabilization);
 }
 
 }  // namespace linkfem
