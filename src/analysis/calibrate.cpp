@@ -88,7 +88,10 @@ CalibrationResult calibrate(const CalibrateOptions& o, MPI_Comm comm) {
   CalibrationResult res;
   res.nu_min = res.nu_max = std::numeric_limits<double>::quiet_NaN();
   std::vector<Model> models;
-  for (int k = 0; k < o.seeds; ++k) models.push_back(model_for(o, k, o.ratio, comm));
+  for (int k = 0; k < o.seeds; ++k) {
+    say(fmt("calibrate: packing and model %d of %d", k + 1, o.seeds));
+    models.push_back(model_for(o, k, o.ratio, comm));
+  }
   res.n = models.front().stats.n_input_particles;
 
   // f(x) = ν̄(e^x) − ν_target decreases with x = ln(k_S/k_N).
@@ -96,7 +99,8 @@ CalibrationResult calibrate(const CalibrateOptions& o, MPI_Comm comm) {
   auto f = [&](double x, Sample* s) {
     const Sample v = evaluate(models, std::exp(x));
     ++res.evaluations;
-    say(fmt("calibrate: k_S/k_N = %.6g: nu = %.6f, E/k_N = %.6g", std::exp(x), v.nu, v.E_over_kn));
+    say(fmt("calibrate: evaluation %d: k_S/k_N = %.6g: nu = %.6f, E/k_N = %.6g", res.evaluations, std::exp(x), v.nu,
+            v.E_over_kn));
     if (s) *s = v;
     return v.nu - o.nu;
   };

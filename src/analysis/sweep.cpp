@@ -66,17 +66,6 @@ bool contains(const std::vector<SweepKey>& keys, const SweepKey& k) {
   return false;
 }
 
-std::string fmt_time(double s) {
-  char b[64];
-  if (s < 120)
-    std::snprintf(b, sizeof b, "%.1f s", s);
-  else if (s < 7200)
-    std::snprintf(b, sizeof b, "%.1f min", s / 60);
-  else
-    std::snprintf(b, sizeof b, "%.1f h", s / 3600);
-  return b;
-}
-
 struct PackingJob {
   PackingSource src;
   std::int64_t n = 0;
@@ -91,7 +80,7 @@ SweepSummary run_sweep(const SweepOptions& opt, MPI_Comm comm) {
   MPI_Comm_rank(comm, &rank);
   const bool root = rank == 0;
   auto say = [&](const std::string& s) {
-    if (root && opt.progress) opt.progress(s);
+    if (root && opt.notice) opt.notice(s);
   };
   if (opt.ratios.empty() || opt.ksr.empty()) throw InputError("sweep: give at least one I_R and one k_S/k_N");
   for (double r : opt.ratios)
@@ -160,6 +149,14 @@ SweepSummary run_sweep(const SweepOptions& opt, MPI_Comm comm) {
   sum.total = long(jobs.size() * opt.ratios.size() * opt.ksr.size());
   const double t0 = MPI_Wtime();
   double t_runs = 0;  // time spent in computed runs, for the estimate
+  // The state after `finished` of the runs; the time left if the rest cost
+  // what the computed ones did (resumed rows cost nothing).
+  auto status = [&](const std::string& what) {
+    if (!root || !opt.progress) return;
+    const long finished = sum.done + sum.resumed + sum.skipped;
+    const double left = sum.done > 0 ? t_runs / double(sum.done) * double(sum.total - finished) : -1;
+    opt.progress({what, double(finished) / double(sum.total), left});
+  };
   auto key_of = [&](const PackingJob& j, std::int64_t n, double ratio, double a) {
     return SweepKey{n, j.seed, ratio, a, opt.kn};
   };
@@ -177,7 +174,8 @@ SweepSummary run_sweep(const SweepOptions& opt, MPI_Comm comm) {
     }
     const double tp = MPI_Wtime();
     bool generated = false;
-    if (job.src.file.empty()) say("sweep: packing N=" + std::to_string(job.n) + " seed=" + std::to_string(job.seed));
+    if (job.src.file.empty())
+      status("sweep: packing N=" + std::to_string(job.n) + " seed=" + std::to_string(job.seed));
     StudyPacking p;
     try {
       p = obtain_packing(job.src, comm, &generated);
@@ -252,14 +250,11 @@ SweepSummary run_sweep(const SweepOptions& opt, MPI_Comm comm) {
         }
         t_runs += MPI_Wtime() - tr;
         ++sum.done;
-        const long finished = sum.done + sum.resumed + sum.skipped;
-        const long left = sum.total - finished;
         char line[512];
-        std::snprintf(line, sizeof line,
-                      "sweep: %ld/%ld runs done (%s k_S/k_N=%g: E/k_N=%.5g nu=%.4f), elapsed %s, about %s left",
-                      finished, sum.total, what, a, res.constants.E_avg / opt.kn, res.constants.nu_avg,
-                      fmt_time(MPI_Wtime() - t0).c_str(), fmt_time(t_runs / double(sum.done) * double(left)).c_str());
-        say(line);
+        std::snprintf(line, sizeof line, "sweep: %ld/%ld runs done (%s k_S/k_N=%g: E/k_N=%.5g nu=%.4f)",
+                      sum.done + sum.resumed + sum.skipped, sum.total, what, a, res.constants.E_avg / opt.kn,
+                      res.constants.nu_avg);
+        status(line);
       }
     }
   }

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "util/linkfem_option.hpp"
+#include "util/progress_line.hpp"
 
 namespace linkfem {
 
@@ -31,7 +32,10 @@ struct SweepOptions {
   int threads = 0;                        ///< generator threads
   bool count_modes = false;               ///< count zero-energy modes in every run (slow)
   bool reuse = opts::sweep_reuse.fallback;  ///< reuse matrices and solver set-up across k_S/k_N
-  std::function<void(const std::string&)> progress;  ///< progress / skip lines (root only); may be null
+  /// Root only, each may be null: lines that stay (a run skipped, and why) and
+  /// the state of the sweep (the run done last, the fraction of all runs).
+  std::function<void(const std::string&)> notice;
+  std::function<void(const ProgressState&)> progress;
 };
 
 struct SweepSummary {

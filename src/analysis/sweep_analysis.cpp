@@ -25,12 +25,13 @@ class SweepRunner : public AnalysisRunner {
     o.csv = (out / o.csv).string();
     o.cache_dir = o.cache_dir.empty() ? default_cache_dir(o.csv) : (out / o.cache_dir).string();
     apply_sweep_petsc_options(o);
-    if (ctx.root)
-      o.progress = [](const std::string& line) {
-        std::printf("  %s\n", line.c_str());
-        std::fflush(stdout);
-      };
+    ProgressLine progress(stdout);  // a deck's run reports on stdout, as a quasi-static one does
+    if (ctx.root) {
+      o.progress = [&](const ProgressState& s) { progress.report(s); };
+      o.notice = [&](const std::string& s) { progress.message(s); };
+    }
     const SweepSummary s = run_sweep(o, ctx.model.comm);
+    progress.finish();
     if (ctx.root) {
       std::printf("%s\nresults: %s\n", sweep_summary_line(s, o.csv).c_str(), o.csv.c_str());
       std::fflush(stdout);

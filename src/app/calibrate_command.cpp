@@ -14,6 +14,7 @@
 #include "app/petsc_main.hpp"
 #include "output/json.hpp"
 #include "util/error.hpp"
+#include "util/progress_line.hpp"
 
 namespace linkfem {
 
@@ -122,8 +123,11 @@ int calibrate_command(int argc, char** argv) {
     PetscBool set = PETSC_FALSE;
     PetscOptionsHasName(nullptr, nullptr, "-linkfem_count_modes", &set);
     if (!set) PetscOptionsSetValue(nullptr, "-linkfem_count_modes", "false");
-    if (!quiet) o.progress = [](const std::string& s) { std::fprintf(stderr, "%s\n", s.c_str()); };
+    // A root search has no known length: the line says which evaluation it is at and how long it has run.
+    ProgressLine progress(stderr);
+    if (!quiet) o.progress = [&](const std::string& s) { progress.report({s}); };
     const CalibrationResult r = calibrate(o, PETSC_COMM_WORLD);
+    progress.finish();
     if (rank == 0) {
       if (json) print_json(o, r);
       else if (r.reachable) print_text(o, r);

@@ -13,6 +13,8 @@
 #include "registry/analysis_registry.hpp"
 #include "registry/element_registry.hpp"
 #include "registry/material_registry.hpp"
+#include "registry/plugin_loader.hpp"
+#include "util/progress_line.hpp"
 
 namespace linkfem {
 
@@ -111,6 +113,11 @@ std::string deck_reference_markdown() {
       {"linkfem calibrate", calibrate_command_text()},
       {"linkfem --list", list_command_text()}};
   for (const auto& [title, text] : commands) s += std::string("### ") + title + "\n" + text.markdown + "\n";
+  s += std::string("### Environment\n") + "| variable | default | what it does |\n|---|---|---|\n" + "| `" +
+       kPluginPathVariable + "` | — | ':'-separated folders searched for a material plug-in named by file name |\n" +
+       "| `" + kProgressIntervalVariable + "` | " + default_number(kProgressInterval) +
+       " | seconds between the progress lines of a run, pack, sweep or calibrate when the output is not a terminal "
+       "(0: every state); a terminal shows one line rewritten in place |\n\n";
   s.pop_back();
   return s;
 }

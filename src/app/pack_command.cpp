@@ -160,9 +160,10 @@ int pack_command(int argc, char** argv) {
       throw InputError("pack: --polydispersity and --radii exclude each other (the distribution gives the radii)");
     check_output_file(out);
     check_memory(opt.n);
-    // One live line on a terminal; every line the generator spaces out otherwise.
-    ProgressLine progress(stderr, 0.0);
-    if (!quiet) opt.progress = [&](const std::string& line) { progress.update(line); };
+    // The generator's stages have no known length: the line says where it is and how long it has run.
+    ProgressLine progress(stderr);
+    opt.progress_interval = 0.1;  // the live line's refresh; ProgressLine spaces out a log's lines
+    if (!quiet) opt.progress = [&](const std::string& line) { progress.report({line}); };
     GeneratorReport rep;
     const Packing p = generate_packing(opt, &rep);
     progress.finish();

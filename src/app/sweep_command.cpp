@@ -97,8 +97,11 @@ int sweep_command(int argc, char** argv) {
   return run_under_petsc(argc, argv, help, [&](int rank) {
     SweepCommandLine cl = parse(argc, argv);
     apply_sweep_petsc_options(cl.opt);
-    ProgressLine progress(stderr, 0.0);  // live on a terminal, every line otherwise
-    if (!cl.quiet) cl.opt.progress = [&](const std::string& s) { progress.update(s); };
+    ProgressLine progress(stderr);
+    if (!cl.quiet) {
+      cl.opt.progress = [&](const ProgressState& s) { progress.report(s); };
+      cl.opt.notice = [&](const std::string& s) { progress.message(s); };
+    }
     const SweepSummary s = run_sweep(cl.opt, PETSC_COMM_WORLD);
     progress.finish();
     if (rank == 0) std::printf("%s\n", sweep_summary_line(s, cl.opt.csv).c_str());

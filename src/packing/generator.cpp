@@ -117,9 +117,9 @@ Packing generate_packing(const GeneratorOptions& opt, GeneratorReport* report) {
     char line[256];
     const double fbar = fs.contacts ? fs.overlap_sum / fs.contacts : 0;
     std::snprintf(line, sizeof line,
-                  "pack: stage %d step %lld phi %.6f E/N %.3e F/f %.2e overlap/R %.2e t %.1f s",
+                  "pack: stage %d step %lld phi %.6f E/N %.3e F/f %.2e overlap/R %.2e",
                   stage_no, static_cast<long long>(it), s.packing_fraction(), fs.energy / n,
-                  fbar > 0 ? std::sqrt(fs.f2 / n) / fbar : 0.0, 2 * fbar, t);
+                  fbar > 0 ? std::sqrt(fs.f2 / n) / fbar : 0.0, 2 * fbar);
     opt.progress(line);
   };
 
@@ -154,14 +154,14 @@ Packing generate_packing(const GeneratorOptions& opt, GeneratorReport* report) {
     if (opt.progress) {
       char line[256];
       std::snprintf(line, sizeof line,
-                    "pack: stage %d %s phi %.7f E/N %.3e overlap/R %.3e iterations %lld t %.1f s",
+                    "pack: stage %d %s phi %.7f E/N %.3e overlap/R %.3e iterations %lld",
                     stage_no,
                     fr.converged  ? "jammed  "
                     : fr.unjammed ? "unjammed"
                     : fr.too_soft ? "too soft"
                                   : "no conv.",
                     st.phi, st.energy_per_particle, st.mean_overlap,
-                    static_cast<long long>(fr.iterations), elapsed());
+                    static_cast<long long>(fr.iterations));
       opt.progress(line);
     }
     return st;

@@ -3,9 +3,24 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
+
+#include "util/error.hpp"
 
 namespace linkfem {
+
+double progress_interval() {
+  const char* v = std::getenv(kProgressIntervalVariable);
+  if (!v) return kProgressInterval;
+  char* end = nullptr;
+  errno = 0;
+  const double s = std::strtod(v, &end);
+  if (end == v || *end != '\0' || errno == ERANGE || !std::isfinite(s) || s < 0)
+    throw InputError(std::string(kProgressIntervalVariable) + " expects a number of seconds >= 0, got '" + v + "'");
+  return s;
+}
 
 ProgressLine::ProgressLine(std::FILE* out, double interval)
     : out_(out), interval_(interval), tty_(isatty(fileno(out)) == 1), start_(std::chrono::steady_clock::now()),
@@ -20,6 +35,24 @@ void ProgressLine::update(const std::string& text) {
   shown_ = false;
   const double since = std::chrono::duration<double>(std::chrono::steady_clock::now() - last_).count();
   if (since >= (tty_ ? 0.1 : interval_)) show();
+}
+
+void ProgressLine::report(const ProgressState& s) {
+  const double t = elapsed();
+  std::string text = s.what;
+  double eta = s.remaining;
+  if (s.fraction >= 0) {
+    const double f = std::min(s.fraction, 1.0);
+    char pct[32];
+    std::snprintf(pct, sizeof pct, ", %.1f %%", 100 * f);
+    text += pct;
+    if (first_fraction_ < 0) first_fraction_ = f, first_time_ = t;
+    // If the rest goes as the part seen so far did.
+    const double done = f - first_fraction_;
+    if (eta < 0 && done > 0.01) eta = (t - first_time_) * (1 - f) / done;
+    if (f >= 1) eta = -1;  // nothing left to estimate
+  }
+  update(text + elapsed_and_eta(t, eta));
 }
 
 void ProgressLine::show() {
@@ -64,6 +97,12 @@ std::string clock_time(double seconds) {
   else
     std::snprintf(buf, sizeof buf, "%ld:%02ld", s / 60, s % 60);
   return buf;
+}
+
+std::string elapsed_and_eta(double seconds, double eta_seconds) {
+  std::string s = ", " + clock_time(seconds);
+  if (eta_seconds >= 0) s += ", ETA " + clock_time(eta_seconds);
+  return s;
 }
 
 }  // namespace linkfem

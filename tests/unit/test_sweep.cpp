@@ -157,7 +157,7 @@ TEST(Sweep, CellTooSmallForTheInteractionRatioIsSkippedWithAReason) {
   SweepOptions o = file_sweep((dir / "s.csv").string());
   o.ratios = {5.0};  // 2 * 5 * R = 10 > C = 8.72
   std::vector<std::string> said;
-  o.progress = [&](const std::string& s) { said.push_back(s); };
+  o.notice = [&](const std::string& s) { said.push_back(s); };
   const SweepSummary s = run_sweep(o, PETSC_COMM_WORLD);
   EXPECT_EQ(s.skipped, 2);
   EXPECT_EQ(s.done, 0);

@@ -194,7 +194,7 @@ TEST(SweepReuse, ARunWhoseSolveFailsCostsItsRowNotTheSweep) {
   o.ksr = {0.1, 1.0};
   o.csv = (dir / "s.csv").string();
   std::vector<std::string> said;
-  o.progress = [&](const std::string& s) { said.push_back(s); };
+  o.notice = [&](const std::string& s) { said.push_back(s); };
   {
     // Two unpreconditioned CG iterations cannot reach rtol 1e-12.
     ScopedOption none("-pc_type", "none"), few("-ksp_max_it", "2");
