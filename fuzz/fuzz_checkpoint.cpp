@@ -12,7 +12,12 @@
 // size read from the file, or std::out_of_range), or when it accepts a file
 // whose restored unknowns are not finite. A damaged value that stays finite
 // (a flipped low mantissa bit) cannot be told from a real one without a
-// checksum in the file; it is not counted as a failure.
+// checksum in the file; it is not counted as a failure. It also aborts when
+// the reader leaves an HDF5 object of the file open.
+// Each file is read from memory (HDF5's core driver, no file per input) by the
+// reader's own checks, read_checkpoint(hid_t, ...): only the open differs from
+// a restart's.
+#include <hdf5.h>
 #include <petscsys.h>
 #include <unistd.h>
 
@@ -64,7 +69,6 @@ struct World {
   std::unique_ptr<Model> model;
   std::unique_ptr<QuasiStaticSolver> solver;
   std::vector<std::uint8_t> image;  // the intact checkpoint
-  std::string path;                 // where each input is written
 };
 
 World* world = nullptr;
@@ -80,6 +84,19 @@ std::uint32_t u32(const std::uint8_t* p) {
   return v;
 }
 
+/// `bytes` opened read-only as an HDF5 file in memory (the core driver, no
+/// backing store): the same reader as a file on disk, without the MPI-IO open
+/// and close of a file per input; < 0 when HDF5 cannot open it.
+hid_t open_image(const std::vector<std::uint8_t>& bytes) {
+  const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+  H5Pset_fapl_core(fapl, 1 << 16, 0);
+  // An empty image means "open the named file"; that name is never on disk.
+  if (!bytes.empty()) H5Pset_file_image(fapl, const_cast<std::uint8_t*>(bytes.data()), bytes.size());
+  const hid_t f = H5Fopen("fuzz_checkpoint-image-not-on-disk.h5", H5F_ACC_RDONLY, fapl);
+  H5Pclose(fapl);
+  return f;
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
@@ -91,7 +108,6 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
   const std::filesystem::path dir =
       std::filesystem::path(tmp ? tmp : "/tmp") / ("fuzz_checkpoint." + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
-  w.path = (dir / "input.h5").string();
   w.deck = deck_text();
   Deck deck;
   deck.path = "fuzz.in";
@@ -106,8 +122,13 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
   write_checkpoint(seed, *w.solver, w.deck);
   w.image = read_bytes(seed);
   if (w.image.empty()) broken("the seed checkpoint is empty");
-  // The intact file must read back: otherwise every input would be "refused".
+  // The intact file must read back, from disk and as an image: otherwise every
+  // input would be "refused".
   read_checkpoint(seed, *w.model);
+  const hid_t f = open_image(w.image);
+  if (f < 0) broken("the intact checkpoint does not open as an image");
+  read_checkpoint(f, seed, *w.model);
+  H5Fclose(f);
   // The intact file as a whole-file seed (mode 0), for run.sh's seed folder.
   if (const char* seeds = std::getenv("LINKFEM_FUZZ_SEEDS")) {
     std::ofstream f(std::filesystem::path(seeds) / "mode0_intact", std::ios::binary);
@@ -139,12 +160,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     file = w.image;
     for (std::size_t k = 0; k + 5 <= n; k += 5) file[u32(p + k) % len] = p[k + 4];
   }
-  {
-    std::ofstream f(w.path, std::ios::binary | std::ios::trunc);
-    f.write(reinterpret_cast<const char*>(file.data()), std::streamsize(file.size()));
-  }
+  const hid_t f = open_image(file);
+  if (f < 0) return 0;  // not an HDF5 file: read_checkpoint refuses it at its open
   try {
-    const Checkpoint c = read_checkpoint(w.path, *w.model);
+    const Checkpoint c = read_checkpoint(f, "checkpoint.h5", *w.model);
     for (double x : c.xc)
       if (!std::isfinite(x)) broken("accepted a checkpoint whose unknowns are not finite");
     for (double x : c.xp)
@@ -156,5 +175,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const std::exception& e) {
     broken(std::string("unexpected exception: ") + e.what());
   }
+  // Accepted or refused, the reader must leave nothing of the file open (an
+  // object left open keeps the file and its memory after H5Fclose).
+  if (H5Fget_obj_count(f, H5F_OBJ_DATASET | H5F_OBJ_GROUP | H5F_OBJ_DATATYPE | H5F_OBJ_ATTR) != 0)
+    broken("the reader left an HDF5 object open");
+  H5Fclose(f);
+  if (H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL) != 0) broken("an HDF5 file stayed open after H5Fclose");
   return 0;
 }

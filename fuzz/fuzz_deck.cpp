@@ -60,31 +60,38 @@ ParamSpec particle_spec() {
   return s;
 }
 
+// The declarations, built once (LLVMFuzzerInitialize): they do not depend on
+// the input, so building them per record would only slow each execution.
+struct Specs {
+  ParamSpec elastic = material_spec("LinkElastic"), damage = material_spec("LinkDamagePlastic");
+  ParamSpec cell, particle = particle_spec(), links = links_spec();
+};
+const Specs* specs = nullptr;
+
 // Parse one record as the model would, then read every value back.
 void parse(const Record& r) {
   const std::string& kw = r.keyword.text;
-  ParamSpec spec;
+  const Specs& s = *specs;
+  const ParamSpec* spec = &s.links;
   ParamValues v;
   if (kw == "Material") {
     v = parse_record(r, {true, true, 0, 0}, [&](const Token& t) -> const ParamSpec& {
       if (t.text != "LinkElastic" && t.text != "LinkDamagePlastic")
         throw InputError(t.loc, "unknown material type '" + t.text + "'" +
                                     did_you_mean(t.text, {"LinkElastic", "LinkDamagePlastic"}));
-      spec = material_spec(t.text);
-      return spec;
+      spec = t.text == "LinkElastic" ? &s.elastic : &s.damage;
+      return *spec;
     });
   } else if (kw == "Cell") {
-    spec = ParamSpec{};
-    v = parse_record(r, {false, false, 1, 3}, spec);
+    spec = &s.cell;
+    v = parse_record(r, {false, false, 1, 3}, *spec);
   } else if (kw == "Particle") {
-    spec = particle_spec();
-    v = parse_record(r, {true, false, 0, 0}, spec);
+    spec = &s.particle;
+    v = parse_record(r, {true, false, 0, 0}, *spec);
   } else {
-    spec = links_spec();
-    v = parse_record(r, {}, spec);
+    v = parse_record(r, {}, *spec);
   }
-  (void)spec.describe();
-  for (const auto& d : spec.decls()) {
+  for (const auto& d : spec->decls()) {
     if (!v.has(d.name)) continue;
     switch (d.type) {
       case ParamType::Real: (void)v.reals(d.name); break;
@@ -99,6 +106,14 @@ void parse(const Record& r) {
 }
 
 }  // namespace
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  specs = new Specs;
+  // describe() (the help text) depends only on the declarations: run once.
+  for (const ParamSpec* p : {&specs->elastic, &specs->damage, &specs->particle, &specs->links})
+    if (p->describe().empty()) broken("a declaration without a description");
+  return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -28,7 +28,7 @@ util="$src/src/util/error.cpp"
 $cxx $flags -o "$build/fuzz_deck" "$src/fuzz/fuzz_deck.cpp" "$src"/src/deck/*.cpp $util
 # shellcheck disable=SC2086
 $cxx $flags -o "$build/fuzz_packing" "$src/fuzz/fuzz_packing.cpp" "$src/src/packing/packing_io.cpp" \
-  "$src/src/packing/packing.cpp" $util
+  "$src/src/packing/packing.cpp" "$src/src/util/bounded_read.cpp" $util
 case " $targets " in *" checkpoint "*)
   lib=${LINKFEM_BUILD:-$src/build}
   # The library's Eigen types are laid out for its -march=native (LINKFEM_NATIVE,

@@ -28,9 +28,9 @@ std::vector<double> local_values(Vec v) {
 }
 
 /// Closes what an error path left open in `f` (groups, datasets, attributes,
-/// types), then `f`: with objects open the MPI-IO driver keeps the file and
-/// its memory after H5Fclose, so a refused checkpoint would leave both behind.
-void close_all(hid_t f) {
+/// types): with objects open the MPI-IO driver keeps the file and its memory
+/// after H5Fclose, so a refused checkpoint would leave both behind.
+void close_objects(hid_t f) {
   const unsigned types = H5F_OBJ_DATASET | H5F_OBJ_GROUP | H5F_OBJ_DATATYPE | H5F_OBJ_ATTR;
   const ssize_t n = H5Fget_obj_count(f, types);
   std::vector<hid_t> ids(size_t(std::max<ssize_t>(n, 0)));
@@ -41,7 +41,6 @@ void close_all(hid_t f) {
     else if (t == H5I_DATATYPE) H5Tclose(id);
     else if (t == H5I_GROUP || t == H5I_DATASET) H5Oclose(id);
   }
-  H5Fclose(f);
 }
 
 }  // namespace
@@ -113,6 +112,17 @@ void write_checkpoint(const std::string& path, const CheckpointState& s, const s
 Checkpoint read_checkpoint(const std::string& path, const Model& m) {
   const hid_t f = open_file(path, m.comm, H5F_ACC_RDONLY);
   if (f < 0) throw InputError("--restart: cannot open '" + path + "' as an HDF5 file");
+  try {
+    Checkpoint c = read_checkpoint(f, path, m);
+    H5Fclose(f);
+    return c;
+  } catch (...) {
+    H5Fclose(f);
+    throw;
+  }
+}
+
+Checkpoint read_checkpoint(hid_t f, const std::string& path, const Model& m) {
   Checkpoint c;
   try {
     const std::string format = H5Aexists(f, "format") > 0 ? read_string_attr(f, "format") : "";
@@ -213,10 +223,9 @@ Checkpoint read_checkpoint(const std::string& path, const Model& m) {
       }
     }
   } catch (...) {
-    close_all(f);
+    close_objects(f);
     throw;
   }
-  H5Fclose(f);
   return c;
 }
 

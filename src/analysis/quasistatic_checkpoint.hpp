@@ -3,6 +3,8 @@
 /// the state of the last committed step, written collectively with parallel
 /// HDF5 and replaced atomically (FILE.tmp, then rename) so that a crash while
 /// writing leaves the previous checkpoint intact.
+#include <hdf5.h>
+
 #include <span>
 #include <string>
 #include <vector>
@@ -39,5 +41,9 @@ struct Checkpoint {
 /// ranks may read it). Throws InputError when the file is not a checkpoint of
 /// this model.
 Checkpoint read_checkpoint(const std::string& path, const Model& model);
+/// The same checks and reads from a file already open (any driver: the fuzzer
+/// passes an in-memory image through the core driver); `path` names it in
+/// messages. Leaves no object of `file` open, and `file` itself open.
+Checkpoint read_checkpoint(hid_t file, const std::string& path, const Model& model);
 
 }  // namespace linkfem
