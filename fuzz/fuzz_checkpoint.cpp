@@ -102,6 +102,12 @@ hid_t open_image(const std::vector<std::uint8_t>& bytes) {
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   setenv("OMPI_MCA_ess_singleton_isolated", "1", 0);
   if (PetscInitializeNoArguments() != 0) broken("PetscInitialize failed");
+  // HDF5 keeps freed blocks of one kind for reuse up to a limit per kind; the
+  // metadata cache it allocates at each open is larger than that limit, so
+  // each input would map and fault in fresh pages for it (a third of the
+  // time). Without limits HDF5 reuses the block; the reader's own allocations
+  // are unaffected.
+  H5set_free_list_limits(-1, -1, -1, -1, -1, -1);
   world = new World;
   World& w = *world;
   const char* tmp = std::getenv("TMPDIR");

@@ -24,13 +24,23 @@ mkdir -p "$build"
 flags="-std=c++20 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
        -fno-omit-frame-pointer -I$src/src $(pkg-config --cflags eigen3)"
 util="$src/src/util/error.cpp"
-# shellcheck disable=SC2086
-$cxx $flags -o "$build/fuzz_deck" "$src/fuzz/fuzz_deck.cpp" "$src"/src/deck/*.cpp $util
-# shellcheck disable=SC2086
-$cxx $flags -o "$build/fuzz_packing" "$src/fuzz/fuzz_packing.cpp" "$src/src/packing/packing_io.cpp" \
-  "$src/src/packing/packing.cpp" "$src/src/util/bounded_read.cpp" $util
-case " $targets " in *" checkpoint "*)
-  lib=${LINKFEM_BUILD:-$src/build}
+# A target is rebuilt only when a source, or the library it links, is newer
+# than it (each build takes minutes): a long run in pieces reuses it.
+stale() {
+  [ ! -x "$build/$1" ] || [ -n "$(find "$src/src" "$src/fuzz" ${2:+"$2"} -newer "$build/$1" \
+    \( -name '*.[ch]pp' -o -name 'liblinkfem.so' \) | head -n 1)" ]
+}
+if stale fuzz_deck; then
+  # shellcheck disable=SC2086
+  $cxx $flags -o "$build/fuzz_deck" "$src/fuzz/fuzz_deck.cpp" "$src"/src/deck/*.cpp $util
+fi
+if stale fuzz_packing; then
+  # shellcheck disable=SC2086
+  $cxx $flags -o "$build/fuzz_packing" "$src/fuzz/fuzz_packing.cpp" "$src/src/packing/packing_io.cpp" \
+    "$src/src/packing/packing.cpp" "$src/src/util/bounded_read.cpp" $util
+fi
+lib=${LINKFEM_BUILD:-$src/build}
+case " $targets " in *" checkpoint "*) if stale fuzz_checkpoint "$lib"; then
   # The library's Eigen types are laid out for its -march=native (LINKFEM_NATIVE,
   # the default): the target must see the same alignment.
   native=$(grep -q "LINKFEM_NATIVE:BOOL=OFF" "$lib/CMakeCache.txt" 2>/dev/null || echo -march=native)
@@ -38,7 +48,7 @@ case " $targets " in *" checkpoint "*)
   $cxx $flags $native -DLINKFEM_VERSION='"fuzz"' -I"$src" $(pkg-config --cflags PETSc hdf5-openmpi ompi-cxx) \
     -o "$build/fuzz_checkpoint" "$src/fuzz/fuzz_checkpoint.cpp" "$src/src/analysis/quasistatic_checkpoint.cpp" \
     -L"$lib" -Wl,-rpath,"$lib" -llinkfem $(pkg-config --libs PETSc hdf5-openmpi ompi-cxx)
-  ;;
+  fi ;;
 esac
 
 status=0
@@ -59,7 +69,7 @@ for target in $targets; do
   ASAN_OPTIONS=${ASAN_OPTIONS:-$leaks} LINKFEM_FUZZ_SEEDS="$build/seeds_checkpoint" "$build/fuzz_$target" -max_total_time="$seconds" -max_len=$([ $target = checkpoint ] && echo 262144 || echo 8192) -timeout=10 -rss_limit_mb=2048 \
     $([ -f "$src/fuzz/$target.dict" ] && echo "-dict=$src/fuzz/$target.dict") -print_final_stats=1 -artifact_prefix="$build/crash-$target-" \
     "$corpus" $seeds > "$build/fuzz_$target.log" 2>&1 || status=1
-  grep -E "stat::number_of_executed_units|stat::peak_rss_mb|Done [0-9]+ runs|ERROR|SUMMARY" \
+  grep -E "DONE|stat::number_of_executed_units|stat::peak_rss_mb|Done [0-9]+ runs|ERROR|SUMMARY" \
     "$build/fuzz_$target.log" || true
 done
 exit $status
