@@ -54,6 +54,10 @@ target_compile_options(lf_packing PRIVATE -fno-math-errno)
 linkfem_room(lf_core src/registry/*.cpp src/model/*.cpp src/fem/*.cpp src/analysis/*.cpp
              src/output/*.cpp src/results/*.cpp src/app/*.cpp elements/*.cpp materials/*.cpp)
 target_link_libraries(lf_core PUBLIC lf_util lf_packing)
+# Power (radical Voronoi) diagrams for `Links ... geometry power` (Debian voro++-dev).
+find_path(VORO_INCLUDE_DIR voro++.hh PATH_SUFFIXES voro++ REQUIRED)
+find_library(VORO_LIBRARY voro++ REQUIRED)
+target_include_directories(lf_core PRIVATE ${VORO_INCLUDE_DIR})
 include(GNUInstallDirs)
 # Where the end of a quasi-static run finds scripts/plot_crack.py (crack.png).
 target_compile_definitions(lf_core PRIVATE LINKFEM_SOURCE_SCRIPT_DIR="${PROJECT_SOURCE_DIR}/scripts"
@@ -65,7 +69,7 @@ target_include_directories(linkfem PUBLIC
   $<INSTALL_INTERFACE:include/linkfem>)
 target_link_libraries(linkfem PUBLIC Eigen3::Eigen PkgConfig::PETSC MPI::MPI_CXX PkgConfig::HDF5
                       ${METIS_LIBRARY} ${CMAKE_DL_LIBS})
-target_link_libraries(linkfem PRIVATE ZLIB::ZLIB)
+target_link_libraries(linkfem PRIVATE ZLIB::ZLIB ${VORO_LIBRARY})
 target_compile_definitions(linkfem PUBLIC LINKFEM_VERSION="${PROJECT_VERSION}")
 target_compile_definitions(lf_core PUBLIC LINKFEM_VERSION="${PROJECT_VERSION}")
 set_target_properties(linkfem PROPERTIES VERSION ${PROJECT_VERSION})
