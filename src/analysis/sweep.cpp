@@ -270,8 +270,8 @@ std::string default_cache_dir(const std::string& csv) {
 void apply_sweep_petsc_options(SweepOptions& opt) {
   opt.reuse = read_option(opts::sweep_reuse);
   PetscBool set = PETSC_FALSE;
-  LF_PETSC(PetscOptionsHasName(nullptr, nullptr, "-linkfem_count_modes", &set));
-  if (!set) LF_PETSC(PetscOptionsSetValue(nullptr, "-linkfem_count_modes", opt.count_modes ? "true" : "false"));
+  LF_PETSC(PetscOptionsHasName(nullptr, nullptr, opts::count_modes.name, &set));
+  if (!set) LF_PETSC(PetscOptionsSetValue(nullptr, opts::count_modes.name, opt.count_modes ? "true" : "false"));
 }
 
 std::string sweep_summary_line(const SweepSummary& s, const std::string& csv) {

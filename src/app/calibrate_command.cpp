@@ -15,6 +15,7 @@
 #include "output/json.hpp"
 #include "util/error.hpp"
 #include "util/progress_line.hpp"
+#include "util/linkfem_option.hpp"
 
 namespace linkfem {
 
@@ -121,8 +122,8 @@ int calibrate_command(int argc, char** argv) {
     if (!cl.have_E || !cl.have_nu || !cl.have_ratio)
       throw InputError("calibrate: --E, --nu and --ratio are required");
     PetscBool set = PETSC_FALSE;
-    PetscOptionsHasName(nullptr, nullptr, "-linkfem_count_modes", &set);
-    if (!set) PetscOptionsSetValue(nullptr, "-linkfem_count_modes", "false");
+    PetscOptionsHasName(nullptr, nullptr, opts::count_modes.name, &set);
+    if (!set) PetscOptionsSetValue(nullptr, opts::count_modes.name, "false");
     // A root search has no known length: the line says which evaluation it is at and how long it has run.
     ProgressLine progress(stderr);
     if (!quiet) o.progress = [&](const std::string& s) { progress.report({s}); };

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -76,7 +77,7 @@ CommandSpec deck_spec(CommandLine& cl) {
           "Every PETSc option (-ksp_, -pc_, -snes_, -log_view, ...) and LinkFEM's -linkfem_* options\n"
           "(docs/deck-reference.md) pass through to PETSc's options database.\n",
           [&cl, resume](const std::string& option, const std::string* value) {
-            const bool repeat = option != "-linkfem_stop_after_step";
+            const bool repeat = option != opts::stop_after_step.name;
             cl.petsc.push_back(option);
             if (repeat) resume(option);
             if (value) {
@@ -170,13 +171,13 @@ OutputChoice choose_output(const CommandLine& cl, const ModelInput& input, const
   return {cl.output_dir, same ? OutputFolder::Previous::Continue : previous};
 }
 
-/// -linkfem_partition metis|ptscotch|contiguous (default metis).
+/// The partitioner -linkfem_partition names (declared in util/linkfem_option.hpp).
 PartitionMethod partition_method_from_options() {
   const std::string v = read_option(opts::partition);
   if (v == "metis") return PartitionMethod::Metis;
   if (v == "contiguous") return PartitionMethod::Contiguous;
   if (v == "ptscotch") return PartitionMethod::PTScotch;
-  throw InputError("-linkfem_partition expects 'metis', 'ptscotch' or 'contiguous', got '" + v + "'");
+  throw std::logic_error("-linkfem_partition: the word '" + v + "' is declared but has no partitioner");
 }
 
 int run(int argc, char** argv, bool root) {

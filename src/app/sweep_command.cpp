@@ -15,6 +15,7 @@
 #include "app/petsc_main.hpp"
 #include "util/error.hpp"
 #include "util/progress_line.hpp"
+#include "util/linkfem_option.hpp"
 
 namespace linkfem {
 
@@ -66,7 +67,7 @@ CommandSpec sweep_spec(SweepCommandLine& cl) {
            {"--count-modes", "", "", "count zero-energy modes in every run (slow)",
             [&o](const std::string&) { o.count_modes = true; }},
            {"--quiet", "", "", "no progress lines", [&cl](const std::string&) { cl.quiet = true; }}},
-          linkfem_option_help("-linkfem_sweep_reuse") +
+          linkfem_option_help(opts::sweep_reuse.name) +
               "PETSc options (-ksp_type, -pc_type, ...) are passed on.\n"
               "The same sweep from a deck: 'Analysis sweep' (see inputs/sweep_demo.in).\n",
           [](const std::string&, const std::string*) {}};  // read by PETSc from its options database
