@@ -31,7 +31,7 @@ QuasiStaticSolver::QuasiStaticSolver(const Model& model, QuasiStaticSettings set
     if (model_.control_node >= model_.node_begin[r] && model_.control_node < model_.node_begin[r + 1])
       control_owner_ = r;
 
-  Kg_ = assembler_->create_matrix();
+  Kg_ = assembler_->create_reassembled_matrix();
   // The consistent tangent of a damaged, plastic link is not symmetric.
   LF_PETSC(MatSetOption(Kg_, MAT_SYMMETRY_ETERNAL, PETSC_FALSE));
   LF_PETSC(MatSetOption(Kg_, MAT_SYMMETRIC, PETSC_FALSE));
@@ -274,8 +274,17 @@ void QuasiStaticSolver::predict(const StepPlan& plan, const StepController& ctl)
     // particles carried along by the affine field of the frame-strain
     // increment (see affine_field.hpp: without it the links across the
     // boundary take the whole increment and start Newton past their peak).
+    // IMPL-EX continues the last increment instead, scaled to this one: past
+    // the peak the cell opens its cracks, which the affine field does not
+    // (its links then start on the wrong side of the contact switch of (20)).
+    // Its step problem is convex, so the predictor moves only the start.
+    const double s = implex_ && last.increment != 0
+                         ? extrapolation_ratio(last, int(ctl.progress().segment + 1), plan.increment)
+                         : 0.0;
+    if (s > 0) LF_PETSC(VecAXPBYPCZ(x_, -s, 1.0 + s, 0.0, xp_, xc_));
+    const Vec6 before = control_values(x_);
     set_control_values(x_, plan.target, plan.prescribed);
-    add_affine_field(model_, x_, frame_.R * (control_values(x_) - control_values(xc_)));
+    add_affine_field(model_, x_, frame_.R * (control_values(x_) - before));
   }
   LF_PETSC(VecCopy(x_, xbar_));
   if (implex_) implex_ratio_ = extrapolation_ratio(last, int(ctl.progress().segment + 1), plan.increment);
