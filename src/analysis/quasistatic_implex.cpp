@@ -68,6 +68,14 @@ bool QuasiStaticSolver::relax(long step, double peak, int max_solves, StepResult
       implex_ratio_ = ratio;
       return true;
     }
+    // At the contraction seen, the corrections left would not reach the
+    // tolerance (e ρ^m ≤ tol (1 − ρ)): the step is cut now, not after them all.
+    // Not contracting after three: cut as well.
+    if (k >= 2 && max_solves < kMaxRelaxations &&
+        (rho < 1 ? k + std::log(settings_.implex_tolerance * (1 - rho) / e) / std::log(std::max(rho, 1e-300)) >
+                       max_solves
+                 : k >= 3))
+      break;
   }
   implex_ratio_ = ratio;
   // At the smallest step the corrections can cycle (a link switching between
@@ -88,7 +96,7 @@ bool QuasiStaticSolver::relax(long step, double peak, int max_solves, StepResult
   }
   char text[160];
   std::snprintf(text, sizeof text, "IMPL-EX error %.3g > %.3g after %d corrections at this load",
-                r->implex_error, settings_.implex_tolerance, max_solves);
+                r->implex_error, settings_.implex_tolerance, *solves);
   *why = text;
   return false;
 }
