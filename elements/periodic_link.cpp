@@ -37,8 +37,14 @@ ElemVec PeriodicLink::force(const Vec3& sigma) const {
 }
 
 ElemMat PeriodicLink::stiffness(const Mat3& D) const {
-  const Mat12x18 t = T();
-  return t.transpose() * link_.stiffness12(D) * t;  // (11)
+  // Tᵀ K T (11) = (A/L) (B T)ᵀ D (B T); B T = [B | B_j' T_E], B_j' the
+  // translation columns of the image particle.
+  const Mat3x12 b = link_.B();
+  Eigen::Matrix<double, 3, 18> bt;
+  bt.leftCols<12>() = b;
+  bt.rightCols<6>() = b.middleCols<3>(6) * te_;
+  const Eigen::Matrix<double, 18, 3> btd = bt.transpose() * D;
+  return (link_.area() / link_.length()) * btd * bt;
 }
 
 std::unique_ptr<LinkElement> PeriodicLink::make(const LinkSpec& s) {

@@ -1,6 +1,7 @@
 #include "fem/assembler.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "elements/particle_link.hpp"
 
@@ -84,6 +85,41 @@ PetscMat Assembler::create_matrix(Coupling coupling) const {
   return K;
 }
 
+Assembler::~Assembler() {
+  if (coo_matrix_) MatDestroy(&coo_matrix_);
+}
+
+template <class Add>
+void Assembler::for_each_entry(Coupling coupling, Add&& add) const {
+  for (Index n = model_.owned_begin(); n < model_.owned_end(); ++n)
+    for (int r = 0; r < kDofsPerNode; ++r)
+      for (int c = 0; c < kDofsPerNode; ++c) add(kDofsPerNode * n + r, kDofsPerNode * n + c);
+  for (const auto& l : model_.links) {
+    const auto nodes = l.element->nodes();
+    const int m = kDofsPerNode * matrix_nodes(*l.element, coupling);
+    for (int r = 0; r < m; ++r)
+      for (int c = 0; c < m; ++c)
+        add(kDofsPerNode * nodes[r / kDofsPerNode] + r % kDofsPerNode,
+            kDofsPerNode * nodes[c / kDofsPerNode] + c % kDofsPerNode);
+  }
+}
+
+PetscMat Assembler::create_reassembled_matrix(Coupling coupling) {
+  if (coo_matrix_) throw std::logic_error("Assembler: one reassembled matrix per assembler");
+  PetscMat K = create_matrix(coupling);
+  std::vector<PetscInt> rows, cols;
+  for_each_entry(coupling, [&](Index r, Index c) {
+    rows.push_back(PetscInt(r));
+    cols.push_back(PetscInt(c));
+  });
+  LF_PETSC(MatSetPreallocationCOO(K, PetscCount(rows.size()), rows.data(), cols.data()));
+  coo_values_.assign(rows.size(), 0.0);
+  coo_coupling_ = coupling;
+  coo_matrix_ = K;
+  LF_PETSC(PetscObjectReference(reinterpret_cast<PetscObject>(coo_matrix_)));
+  return K;
+}
+
 void Assembler::gather(Vec u) {
   LF_PETSC(VecCopy(u, ghosted_));
   LF_PETSC(VecGhostUpdateBegin(ghosted_, INSERT_VALUES, SCATTER_FORWARD));
@@ -134,7 +170,13 @@ bool Assembler::assemble(Vec u, Vec f_int, Mat K, const Evaluation& how, Couplin
   LF_PETSC(VecGhostGetLocalForm(ghosted_, &lf));
   LF_PETSC(VecGetArrayRead(lf, &local_));
   if (f_int) LF_PETSC(VecZeroEntries(f_int));
-  if (K) LF_PETSC(MatZeroEntries(K));
+  const bool coo = K && K == coo_matrix_;
+  if (coo && coupling != coo_coupling_) throw std::logic_error("Assembler: the reassembled matrix has another coupling");
+  if (K && !coo) LF_PETSC(MatZeroEntries(K));
+  // Coordinate order (for_each_entry): the owned nodes' diagonal blocks (zero
+  // here, present for isolated nodes), then the element matrices.
+  size_t at = size_t(kDofsPerNode * kDofsPerNode) * size_t(model_.owned_end() - model_.owned_begin());
+  if (coo) std::fill(coo_values_.begin(), coo_values_.begin() + long(at), 0.0);
   int ok = 1;
   for (size_t e = 0; e < model_.links.size(); ++e) {
     const auto& l = model_.links[e];
@@ -149,7 +191,12 @@ bool Assembler::assemble(Vec u, Vec f_int, Mat K, const Evaluation& how, Couplin
       const ElemVec f = l.element->force(sigma);
       LF_PETSC(VecSetValuesBlocked(f_int, nn, idx, f.data(), ADD_VALUES));
     }
-    if (K) {
+    if (coo) {
+      const ElemMat ke = l.element->stiffness(D);
+      const int m = kDofsPerNode * matrix_nodes(*l.element, coupling);
+      for (int r = 0; r < m; ++r)
+        for (int c = 0; c < m; ++c) coo_values_[at++] = ke(r, c);
+    } else if (K) {
       const ElemMat ke = l.element->stiffness(D);
       const int nm = matrix_nodes(*l.element, coupling);
       if (nm == nn) {
@@ -168,7 +215,9 @@ bool Assembler::assemble(Vec u, Vec f_int, Mat K, const Evaluation& how, Couplin
     LF_PETSC(VecAssemblyBegin(f_int));
     LF_PETSC(VecAssemblyEnd(f_int));
   }
-  if (K) {
+  if (coo) {
+    LF_PETSC(MatSetValuesCOO(K, coo_values_.data(), INSERT_VALUES));
+  } else if (K) {
     LF_PETSC(MatAssemblyBegin(K, MAT_FINAL_ASSEMBLY));
     LF_PETSC(MatAssemblyEnd(K, MAT_FINAL_ASSEMBLY));
   }

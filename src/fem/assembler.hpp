@@ -47,6 +47,12 @@ class Assembler {
   PetscVec create_vector() const;
   /// The tangent matrix, preallocated exactly; type AIJ unless -mat_type says otherwise.
   PetscMat create_matrix(Coupling coupling = Coupling::Full) const;
+  /// The same for a matrix assembled again and again (Newton iterations): its
+  /// entries are given in coordinate form once (MatSetPreallocationCOO), each
+  /// assembly then writes the element values in that order, with no search of
+  /// the sparsity pattern (about 8 bytes per element-matrix entry kept). One
+  /// such matrix per assembler; assemble() recognises it.
+  PetscMat create_reassembled_matrix(Coupling coupling = Coupling::Full);
 
   /// f_int(u) and/or K(u) (either may be null). Material evaluations read the
   /// committed history and write the trial one. Returns false if a material
@@ -66,6 +72,11 @@ class Assembler {
  private:
   void gather(Vec u);  // u → ghosted local copy
   ElemVec element_dofs(size_t link) const;
+  /// Visit the entries a matrix of this coupling receives, in assembly order:
+  /// the diagonal block of every owned node, then each link's element matrix
+  /// (row-major); add(row, col) with global point indices.
+  template <class Add>
+  void for_each_entry(Coupling coupling, Add&& add) const;
 
   const Model& model_;
   HistoryStore& history_;
@@ -74,6 +85,16 @@ class Assembler {
   std::vector<std::array<Index, 3>> local_block_;  // per link: block of each node in the local form
   const PetscScalar* local_ = nullptr;
   PetscVec local_form_;
+  // The matrix of create_reassembled_matrix() (a reference held), its
+  // coupling, and the buffer of its values in coordinate order.
+  Mat coo_matrix_ = nullptr;
+  Coupling coo_coupling_ = Coupling::Full;
+  std::vector<PetscScalar> coo_values_;
+
+ public:
+  ~Assembler();
+  Assembler(const Assembler&) = delete;
+  Assembler& operator=(const Assembler&) = delete;
 };
 
 }  // namespace linkfem

@@ -1,0 +1,79 @@
+// The reassembled (coordinate-form) matrix of the assembler against the one
+// assembled entry by entry through MatSetValuesBlocked: the same entries, for
+// both couplings, at a displaced state with damaged links, and a second
+// assembly replaces the first instead of adding to it.
+#include <gtest/gtest.h>
+#include <petscmat.h>
+
+#include <string>
+
+#include "fem/assembler.hpp"
+#include "fem/history.hpp"
+#include "cell_fixtures.hpp"
+#include "materials/link_damage_plastic.hpp"
+#include "model/build_model.hpp"
+#include "packing/packing_io.hpp"
+#include "petsc_test_main.hpp"
+
+using namespace linkfem;
+
+namespace {
+
+const std::string kPacking = std::string(LINKFEM_TEST_DATA) + "/yade_N100_s1.txt";
+
+/// max |A − B| / max |B| over the entries.
+double relative_difference(Mat A, Mat B) {
+  PetscMat D;
+  LF_PETSC(MatDuplicate(A, MAT_COPY_VALUES, D.out()));
+  LF_PETSC(MatAXPY(D, -1.0, B, DIFFERENT_NONZERO_PATTERN));
+  PetscReal nd = 0, nb = 0;
+  LF_PETSC(MatNorm(D, NORM_MAX, &nd));
+  LF_PETSC(MatNorm(B, NORM_MAX, &nb));
+  return nd / nb;
+}
+
+Model damage_model() {
+  ModelInput in = test::make_input(read_packing(kPacking), 1.05, 1.0, 0.25, "quasistatic");
+  in.materials[1].material = std::make_shared<LinkDamagePlastic>(LinkDamagePlastic::Params{1.0, 0.25, 1e-4, 5e-4, 2e-4, 0.0});
+  return build_model(in, PETSC_COMM_WORLD);
+}
+
+}  // namespace
+
+TEST(Assembler, ReassembledMatrixEqualsTheEntryByEntryOne) {
+  const Model m = damage_model();
+  HistoryStore history(m);
+  Assembler a(m, history);
+  PetscVec u = a.create_vector();
+  PetscRandom rnd;
+  LF_PETSC(PetscRandomCreate(PETSC_COMM_WORLD, &rnd));
+  LF_PETSC(PetscRandomSetInterval(rnd, -1e-3, 1e-3));
+  LF_PETSC(VecSetRandom(u, rnd));
+  LF_PETSC(PetscRandomDestroy(&rnd));
+
+  for (Coupling c : {Coupling::Full, Coupling::ParticlesOnly}) {
+    HistoryStore h(m);
+    Assembler fresh(m, h);
+    PetscMat reference = fresh.create_matrix(c);
+    PetscMat K = fresh.create_reassembled_matrix(c);
+    // Twice: a second assembly must replace the values, not add to them.
+    for (int pass = 0; pass < 2; ++pass)
+      ASSERT_TRUE(fresh.assemble(u, nullptr, K, TangentKind::Consistent, c));
+    ASSERT_TRUE(fresh.assemble(u, nullptr, reference, TangentKind::Consistent, c));
+    EXPECT_LT(relative_difference(K, reference), 1e-15) << (c == Coupling::Full ? "full" : "particles only");
+    PetscInt nk = 0, nr = 0;
+    MatInfo ik, ir;
+    LF_PETSC(MatGetInfo(K, MAT_GLOBAL_SUM, &ik));
+    LF_PETSC(MatGetInfo(reference, MAT_GLOBAL_SUM, &ir));
+    nk = PetscInt(ik.nz_used), nr = PetscInt(ir.nz_used);
+    EXPECT_EQ(nk, nr);
+  }
+}
+
+TEST(Assembler, OneReassembledMatrixPerAssembler) {
+  const Model m = damage_model();
+  HistoryStore history(m);
+  Assembler a(m, history);
+  PetscMat K = a.create_reassembled_matrix();
+  EXPECT_THROW(a.create_reassembled_matrix(), std::logic_error);
+}
