@@ -20,6 +20,10 @@ class ParticleLink : public LinkElement {
   /// i, j: node indices; branch = x_j' − x_i (centre i to the centre of j or of
   /// its periodic image); area A of the facet.
   ParticleLink(Index i, Index j, const Vec3& branch, double area);
+  /// The same with the facet at x_i + facet (a tessellation's face centroid,
+  /// `Links ... geometry power`): lever arms facet − 0 from x_i and
+  /// facet − branch from x_j' (docs/derivations.md, "Power diagram").
+  ParticleLink(Index i, Index j, const Vec3& branch, double area, const Vec3& facet);
   static std::unique_ptr<LinkElement> make(const LinkSpec& s);
 
   /// Rows e_N, e_S1, e_S2 (global components). e_S1 is built from e_N alone, so
@@ -29,9 +33,12 @@ class ParticleLink : public LinkElement {
   double area() const { return area_; }
   /// Δ = half the branch vector (the lever arm of both particles, docs/model.md §1).
   const Vec3& half_branch() const { return half_; }
+  /// The facet point relative to x_i (the midpoint Δ unless given).
+  const Vec3& facet_point() const { return lever_i_; }
   LinkInfo info() const { return {length_, area_}; }
 
-  /// Displacement jump at the facet, global frame: u_j − u_i − (φ_i + φ_j) × Δ.
+  /// Displacement jump at the facet, global frame: u_j − u_i − (φ_i + φ_j) × Δ
+  /// (facet at c: u_j + φ_j × (c − x_j') − u_i − φ_i × (c − x_i)).
   Vec3 jump(const Vec12& d) const;
   /// B = eᵀ B_l (5)–(6), 3×12.
   Mat3x12 B() const;
@@ -56,6 +63,8 @@ class ParticleLink : public LinkElement {
   Index i_, j_;
   Mat3 frame_;
   Vec3 half_;
+  Vec3 lever_i_, lever_j_;  ///< facet point − x_i, facet point − x_j'
+  bool midpoint_ = true;    ///< the facet at the midpoint: the form of docs/model.md §1
   double length_, area_;
 };
 

@@ -48,7 +48,9 @@ ElemMat PeriodicLink::stiffness(const Mat3& D) const {
 }
 
 std::unique_ptr<LinkElement> PeriodicLink::make(const LinkSpec& s) {
-  return std::make_unique<PeriodicLink>(ParticleLink(s.i, s.j, s.branch, s.area), s.shift, s.cell,
+  return std::make_unique<PeriodicLink>(s.facet ? ParticleLink(s.i, s.j, s.branch, s.area, *s.facet)
+                                                : ParticleLink(s.i, s.j, s.branch, s.area),
+                                        s.shift, s.cell,
                                         s.control_node);
 }
 

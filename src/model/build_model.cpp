@@ -33,6 +33,8 @@ struct LinkRecord {
   std::int64_t gid, node_i, node_j, particle_j;
   int shift[3], material;
   double branch[3], area, x_j[3], r_j;
+  double facet[3];  ///< facet point − x_i (geometry power)
+  int has_facet;
 };
 
 int owner_of(const std::vector<Index>& node_begin, Index node) {
@@ -46,6 +48,9 @@ Model build_model(const ModelInput& in, MPI_Comm comm, PartitionMethod method) {
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &size);
   const bool explicit_links = !in.links_rule;
+  if (in.links_rule && in.links_rule->geometry == "power" && size > 1)
+    throw InputError(in.links_rule->loc, "geometry power runs on one rank (the power diagram is computed for the "
+                                         "whole packing in one piece); run without mpirun or with -n 1");
 
   // 1. Rank 0 deals the particles out by slabs, each with the halo its links reach.
   double shared[3] = {0, 0, 0};  // largest radius, packing fraction, smallest radius
@@ -55,7 +60,7 @@ Model build_model(const ModelInput& in, MPI_Comm comm, PartitionMethod method) {
     shared[2] = *std::min_element(in.packing.r.begin(), in.packing.r.end());
   }
   MPI_Bcast(shared, 3, MPI_DOUBLE, 0, comm);
-  warn_unequal_radii(shared[2], shared[0], comm);
+  warn_unequal_radii(shared[2], shared[0], comm, in.links_rule && in.links_rule->geometry == "power");
   const double halo = explicit_links ? 0.0 : 2.0 * in.links_rule->ratio * shared[0];  // L ≤ I_R (r_i + r_j)
   SlabParticles s = scatter_by_slab(in.packing, halo, explicit_links, comm);
   const Index n_copies = Index(s.id.size()), n_input = s.n_total;
@@ -109,7 +114,9 @@ Model build_model(const ModelInput& in, MPI_Comm comm, PartitionMethod method) {
     links_to[owner_of(m.node_begin, ni)].push_back(
         {gid[e], ni, nj, s.id[f.edge.j], {f.edge.shift.x(), f.edge.shift.y(), f.edge.shift.z()}, f.material,
          {f.edge.branch.x(), f.edge.branch.y(), f.edge.branch.z()}, f.area, {xj.x(), xj.y(), xj.z()},
-         s.local.r[f.edge.j]});
+         s.local.r[f.edge.j], {0, 0, 0}, f.facet ? 1 : 0});
+    if (f.facet)
+      for (int k = 0; k < 3; ++k) links_to[owner_of(m.node_begin, ni)].back().facet[k] = (*f.facet)[k];
   }
   found = {};
   s = SlabParticles{};
@@ -175,6 +182,7 @@ Model build_model(const ModelInput& in, MPI_Comm comm, PartitionMethod method) {
     spec.branch = Vec3(l.branch[0], l.branch[1], l.branch[2]);
     spec.shift = Eigen::Vector3i(l.shift[0], l.shift[1], l.shift[2]);
     spec.area = l.area;
+    if (l.has_facet) spec.facet = Vec3(l.facet[0], l.facet[1], l.facet[2]);
     spec.cell = m.cell;
     spec.control_node = m.control_node;
     const bool crosses = !spec.shift.isZero();

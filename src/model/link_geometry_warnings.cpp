@@ -8,10 +8,17 @@
 
 namespace linkfem {
 
-void warn_unequal_radii(double rmin, double rmax, MPI_Comm comm) {
+void warn_unequal_radii(double rmin, double rmax, MPI_Comm comm, bool power) {
   if (!(rmin > 0) || !(rmax / rmin - 1 > kUnequalRadii)) return;
   char buf[512];
-  std::snprintf(buf, sizeof buf,
+  if (power)
+    std::snprintf(buf, sizeof buf,
+                  "the radii range from %.6g to %.6g (ratio %.4g): with geometry power each link's facet is its face of "
+                  "the power diagram (its area and centroid), but the analytic estimate (26)-(27) and the "
+                  "stabilisation use the first particle's radius",
+                  rmin, rmax, rmax / rmin);
+  else
+    std::snprintf(buf, sizeof buf,
                 "the radii range from %.6g to %.6g (ratio %.4g): the model (docs/model.md §1) takes spheres of one "
                 "radius R; links are formed at L <= I_R (R_i + R_j) with area pi min(R_i, R_j)^2 unless given, and "
                 "the analytic estimate (26)-(27) and the stabilisation use the first particle's radius",

@@ -17,7 +17,7 @@ constexpr double kNearlyCoincident = 1e-3;
 constexpr double kUnequalRadii = 1e-6;
 
 /// Collective: warns when rmax / rmin − 1 > kUnequalRadii.
-void warn_unequal_radii(double rmin, double rmax, MPI_Comm comm);
+void warn_unequal_radii(double rmin, double rmax, MPI_Comm comm, bool power = false);
 
 /// Collects, over this rank's links, the deepest overlap and the closest
 /// centres; warn_collectively() then names the worst pair of all ranks.

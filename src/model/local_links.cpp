@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "model/build_model.hpp"
+#include "model/power_diagram.hpp"
 #include "util/error.hpp"
 #include "util/rank_prefix.hpp"
 
@@ -14,6 +15,15 @@ std::vector<FoundLink> find_local_links(const ModelInput& in, const SlabParticle
   auto area = [&](const LinkEdge& e, const std::optional<double>& given) {
     return given ? *given : default_link_area(p.r[e.i], p.r[e.j]);
   };
+  if (in.links_rule && in.links_rule->geometry == "power") {
+    // One rank holds the whole packing (build_model refuses more).
+    for (const PowerFace& f : power_diagram(p).faces) {
+      LinkEdge e;
+      e.i = f.i, e.j = f.j, e.shift = f.shift, e.branch = f.branch, e.length = f.branch.norm();
+      out.push_back({e, in.links_rule->material, f.area, f.centroid});
+    }
+    return out;
+  }
   if (in.links_rule) {
     for (const auto& e : find_links_whole_packing(p, in.links_rule->ratio))
       if (s.own[e.i]) out.push_back({e, in.links_rule->material, area(e, in.links_rule->area)});

@@ -2,6 +2,7 @@
 /// The links of one rank's own particles in the distributed set-up
 /// (build_model): found among its particle copies, and numbered as the
 /// whole-packing search would number them.
+#include <optional>
 #include <vector>
 
 #include "model/link_search.hpp"
@@ -16,6 +17,7 @@ struct FoundLink {
   LinkEdge edge;  ///< i, j: indices of the copies
   int material = 0;
   double area = 0;
+  std::optional<Vec3> facet;  ///< facet point − x_i (geometry power); none: the midpoint
 };
 
 /// The links of this rank's own particles (the first end is in its slab), in

@@ -52,9 +52,21 @@ ParamSpec packing_spec() {
 
 ParamSpec links_spec() {
   ParamSpec s;
-  s.real("ratio", "interaction ratio I_R: link when L <= 2*I_R*R").required().min(1.0);
+  s.real("ratio", "interaction ratio I_R: link when L <= 2*I_R*R (geometry sphere, required there)").min(1.0);
   s.integer("material", "material id of the links").required().min(0).max(kMaxId);
   s.real("area", "facet area A (default pi*R^2, eq. (1))").positive();
+  s.word("geometry", {"sphere", "power"},
+         "facets: 'sphere' (pi min(Ri,Rj)^2 at the midpoint) or 'power' (the faces of the periodic power diagram: "
+         "area, centroid; docs/model.md)")
+      .text("sphere");
+  s.check([](const ParamValues& v) {
+    if (v.string("geometry") == "sphere" && !v.given("ratio"))
+      throw v.error("", "missing required key 'ratio' (interaction ratio I_R: link when L <= 2*I_R*R)");
+    if (v.string("geometry") == "power" && v.given("ratio"))
+      throw v.error("ratio", "'ratio' does not apply to geometry power (the links are the faces of the power diagram)");
+    if (v.string("geometry") == "power" && v.given("area"))
+      throw v.error("area", "'area' does not apply to geometry power (each facet is a face of the power diagram)");
+  });
   s.word("element", {}, "element of interior links").text("ParticleLink");
   s.word("periodic_element", {}, "element of links crossing the cell boundary").text("PeriodicLink");
   return s;
@@ -119,8 +131,11 @@ RecordDoc model_record_doc(const std::string& keyword) {
             "(docs/packing.md).";
     d.types = {{"", packing_spec()}};
   } else if (keyword == "Links") {
-    d.form = "Links ratio I_R material ID [area A] [element NAME] [periodic_element NAME]";
-    d.doc = "Link every pair of particles with L <= 2 I_R R, through every periodic image (docs/model.md section 1-2).";
+    d.form = "Links ratio I_R material ID [area A] [element NAME] [periodic_element NAME] | Links geometry power "
+             "material ID [element NAME] [periodic_element NAME]";
+    d.doc = "Link every pair of particles with L <= 2 I_R R, through every periodic image (docs/model.md section 1-2); "
+            "with 'geometry power', every pair sharing a face of the periodic power diagram, with the face's area "
+            "and centroid as the facet (docs/packing.md, 'Facet geometry').";
     d.types = {{"", links_spec()}};
   } else if (keyword == "Particle") {
     d.form = "Particle ID coords X Y Z radius R";
@@ -234,7 +249,8 @@ ModelInput read_model_input(const Deck& deck, const TextFileReader& read_file, b
       if (in.links_rule) throw InputError(r.loc(), "second Links record (the first is at " + in.links_rule->loc.str() + ")");
       const ParamValues v = parse_record(r, {}, links_spec());
       LinksRule rule;
-      rule.ratio = v.real("ratio");
+      rule.geometry = v.string("geometry");
+      if (v.given("ratio")) rule.ratio = v.real("ratio");
       rule.material = static_cast<int>(v.integer("material"));
       if (v.given("area")) rule.area = v.real("area");
       rule.element = v.string("element");
@@ -390,7 +406,7 @@ ModelInput read_model_input(const Deck& deck, const TextFileReader& read_file, b
       throw InputError(loc, "reference to undefined Material " + std::to_string(id));
   };
   if (in.links_rule) check_material(in.links_rule->material, in.links_rule->loc);
-  if (in.links_rule && load_packing) {
+  if (in.links_rule && in.links_rule->geometry == "sphere" && load_packing) {
     // The link search needs the cell to exceed the interaction range; say so at
     // the Links record rather than later without a place.
     const double rmax = *std::max_element(in.packing.r.begin(), in.packing.r.end());

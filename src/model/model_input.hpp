@@ -24,6 +24,9 @@ struct LinksRule {
   std::optional<double> area;          ///< facet area; default π r² (1)
   std::string element = "ParticleLink";
   std::string periodic_element = "PeriodicLink";
+  /// "sphere": links at L <= I_R (r_i + r_j), facet π min(r)² at the midpoint;
+  /// "power": the faces of the periodic power diagram (area, centroid).
+  std::string geometry = "sphere";
   SourceLoc loc;
 };
 

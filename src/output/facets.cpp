@@ -10,7 +10,7 @@ namespace linkfem {
 
 std::array<Vec3, kFacetVertices> facet_polygon(const ModelLink& link, const Model& model) {
   const ParticleLink& pl = link.element->link();
-  const Vec3 centre = model.x(link.element->nodes()[0]) + pl.half_branch();
+  const Vec3 centre = model.x(link.element->nodes()[0]) + pl.facet_point();
   const Vec3 s1 = pl.frame().row(1).transpose(), s2 = pl.frame().row(2).transpose();
   // A regular n-gon of circumradius r has area (n/2) r² sin(2π/n).
   constexpr double n = kFacetVertices, step = 2 * std::numbers::pi / n;

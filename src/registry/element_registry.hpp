@@ -5,6 +5,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,7 @@ struct LinkSpec {
   Vec3 branch = Vec3::Zero();      ///< x_j + k∘C − x_i
   Eigen::Vector3i shift = Eigen::Vector3i::Zero();  ///< image shift k
   double area = 0;                 ///< facet area A
+  std::optional<Vec3> facet;       ///< facet point − x_i (none: the midpoint)
   Vec3 cell = Vec3::Zero();        ///< cell sides C
   Index control_node = -1;         ///< node of the macroscopic strains
 };
