@@ -48,9 +48,7 @@ Model build_model(const ModelInput& in, MPI_Comm comm, PartitionMethod method) {
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &size);
   const bool explicit_links = !in.links_rule;
-  if (in.links_rule && in.links_rule->geometry == "power" && size > 1)
-    throw InputError(in.links_rule->loc, "geometry power runs on one rank (the power diagram is computed for the "
-                                         "whole packing in one piece); run without mpirun or with -n 1");
+  const bool power = in.links_rule && in.links_rule->geometry == "power";
 
   // 1. Rank 0 deals the particles out by slabs, each with the halo its links reach.
   double shared[3] = {0, 0, 0};  // largest radius, packing fraction, smallest radius
@@ -60,14 +58,26 @@ Model build_model(const ModelInput& in, MPI_Comm comm, PartitionMethod method) {
     shared[2] = *std::min_element(in.packing.r.begin(), in.packing.r.end());
   }
   MPI_Bcast(shared, 3, MPI_DOUBLE, 0, comm);
-  warn_unequal_radii(shared[2], shared[0], comm, in.links_rule && in.links_rule->geometry == "power");
-  const double halo = explicit_links ? 0.0 : 2.0 * in.links_rule->ratio * shared[0];  // L ≤ I_R (r_i + r_j)
+  warn_unequal_radii(shared[2], shared[0], comm, power);
+  std::vector<PowerFace> faces;  // geometry power: this rank's faces, from rank 0
+  double reach = 0;
+  if (power) {
+    std::vector<PowerFace> all;  // on rank 0, which holds the packing
+    agree_on_input_errors(comm, [&] {
+      if (rank == 0) all = power_diagram(in.packing).faces;
+    });
+    faces = deal_power_faces(all, in.packing, comm, reach);
+  }
+  const double halo = explicit_links ? 0.0
+                      : power        ? reach * (1 + 1e-12)
+                                     : 2.0 * in.links_rule->ratio * shared[0];  // L ≤ I_R (r_i + r_j)
   SlabParticles s = scatter_by_slab(in.packing, halo, explicit_links, comm);
   const Index n_copies = Index(s.id.size()), n_input = s.n_total;
 
   // 2. Each rank finds the links of its own particles, then rattlers go, collectively.
   std::vector<FoundLink> found;
-  agree_on_input_errors(comm, [&] { found = find_local_links(in, s); });
+  agree_on_input_errors(comm, [&] { found = find_local_links(in, s, faces); });
+  faces = {};
   std::vector<std::pair<Index, Index>> ends;
   ends.reserve(found.size());
   for (const auto& f : found) ends.emplace_back(f.edge.i, f.edge.j);

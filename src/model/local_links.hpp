@@ -7,6 +7,7 @@
 
 #include "model/link_search.hpp"
 #include "model/model_input.hpp"
+#include "model/power_diagram.hpp"
 #include "model/particle_directory.hpp"
 #include "model/slab_scatter.hpp"
 
@@ -22,8 +23,19 @@ struct FoundLink {
 
 /// The links of this rank's own particles (the first end is in its slab), in
 /// the order (first end, second end, shift) of the input indices. Explicit
-/// links (the deck's Link records) are all built on rank 0.
-std::vector<FoundLink> find_local_links(const ModelInput& in, const SlabParticles& s);
+/// links (the deck's Link records) are all built on rank 0. With geometry
+/// power the links are `faces` (this rank's share of the power diagram, in
+/// input indices; see deal_power_faces).
+std::vector<FoundLink> find_local_links(const ModelInput& in, const SlabParticles& s,
+                                        const std::vector<PowerFace>& faces = {});
+
+/// Geometry power: rank 0 sends each face of the whole packing's diagram
+/// (`on_root`, read there only) to the rank whose slab holds its first
+/// particle, in the order of the diagram, so link numbers do not depend on
+/// the ranks. `reach` receives the longest branch on every rank (the halo the
+/// slabs need). Collective.
+std::vector<PowerFace> deal_power_faces(const std::vector<PowerFace>& on_root, const Packing& packing_on_root,
+                                        MPI_Comm comm, double& reach);
 
 /// Index of every kept link among all kept links, rank independent: in the
 /// order (first end, second end, shift) of input indices, as the whole-packing

@@ -29,6 +29,8 @@ double periodic_gap(double v, double lo, double hi, double c) {
 
 }  // namespace
 
+int slab_of(double x, double cx, int size) { return std::clamp(int(x / (cx / size)), 0, size - 1); }
+
 SlabParticles scatter_by_slab(const Packing& on_root, double halo, bool all_on_root, MPI_Comm comm) {
   int rank = 0, size = 1;
   MPI_Comm_rank(comm, &rank);
@@ -51,7 +53,7 @@ SlabParticles scatter_by_slab(const Packing& on_root, double halo, bool all_on_r
     for (Index a = 0; a < out.n_total; ++a) {
       const Vec3& x = on_root.x[a];
       ParticleRecord rec{a, {x.x(), x.y(), x.z()}, on_root.r[a], 1};
-      const int slab = all_on_root ? 0 : std::clamp(int(x.x() / width), 0, size - 1);
+      const int slab = all_on_root ? 0 : slab_of(x.x(), out.cell.x(), size);
       to_rank[slab].push_back(rec);
       if (all_on_root || size == 1) continue;
       rec.own = 0;

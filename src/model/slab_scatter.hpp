@@ -22,6 +22,9 @@ struct SlabParticles {
   Packing local;               ///< the copies' centres and radii, with the whole cell
 };
 
+/// The slab (rank) of a centre at x (along the x axis of a cell of side cx).
+int slab_of(double x, double cx, int size);
+
 /// Collective over comm. `on_root` is read on rank 0 only. `halo` ≥ the
 /// largest centre distance of a link. With `all_on_root` rank 0 gets every
 /// particle as its own (links given one by one in the deck are built there).

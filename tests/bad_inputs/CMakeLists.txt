@@ -202,13 +202,6 @@ linkfem_bad_input(radii_sieve_missing
 linkfem_bad_input(power_with_ratio
   "decks/power_with_ratio.in:4:22: Links: 'ratio' does not apply to geometry power (the links are the faces of the power diagram)")
 linkfem_bad_input(sphere_without_ratio "decks/sphere_without_ratio.in:4:1: Links: missing required key 'ratio'")
-# Refused by the set-up, after the output folder is made (no result is written).
-add_test(NAME bad_input.mpi2.power_two_ranks
-         COMMAND ${LINKFEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.py ${MPIEXEC_EXECUTABLE}
-                 ${CMAKE_CURRENT_BINARY_DIR}/out/mpi2_power_two_ranks "decks/power_two_ranks.in:4:1: geometry power runs on one rank"
-                 --after-setup --allow-run-as-root --oversubscribe -n 2 ${LINKFEM_EXE} decks/power_two_ranks.in
-         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
-set_tests_properties(bad_input.mpi2.power_two_ranks PROPERTIES LABELS "bad_input;mpi" PROCESSORS 2 TIMEOUT 60)
 
 # ---- geometry out of the range double precision can hold (products of three lengths)
 linkfem_bad_input(geometry_huge
