@@ -2,8 +2,8 @@
 // closure and the uniform strain"): with k_S = k_N a uniform strain is the
 // exact solution for any packing, so D_e is k_N times the identity in the
 // tensor sense (E = k_N, ν = 0) and equals the affine bound (no fluctuation),
-// to round-off; and a link with its facet off the midpoint still has no jump
-// under a rigid motion.
+// to round-off; the simple cubic and FCC cells have their closed forms; and a link with its
+// facet off the midpoint still has no jump under a rigid motion.
 #include <cmath>
 
 #include "analysis/homogenization.hpp"
@@ -52,6 +52,41 @@ TEST(PowerGeometry, UniformStrainIsExactWithEqualStiffnesses) {
     EXPECT_NEAR(r.constants.nu_avg, 0, 1e-9);
     EXPECT_EQ(m.stats.n_rattlers, 0);  // every power cell has at least 4 faces
   }
+}
+
+TEST(PowerGeometry, SimpleCubicClosedForm) {
+  // The power faces of a simple cubic cell are the cube faces a² (a = 2R), so
+  // the closed form of docs/derivations.md holds with A/a² = 1 in place of
+  // π/4: D_e = diag(k_N ×3, k_S/2 ×3).
+  const double kn = 2.0, ks = 0.6;
+  Model m;
+  const HomogenizationResult r = run_power(test::simple_cubic(3, 1.0), kn, ks, &m);
+  const Mat6 expect = test::simple_cubic_closed_form(kn, ks) * (4 / M_PI);
+  EXPECT_LT(rel(r.D, expect), 1e-10) << "D_e =\n" << r.D;
+  EXPECT_EQ(m.stats.n_links, 3 * 27);
+}
+
+TEST(PowerGeometry, FccClosedForm) {
+  // docs/derivations.md, "Lattices": D11 = (k_N + k_S)/2, D12 = (k_N − k_S)/4,
+  // D44 = (k_N + k_S)/4 (engineering shear), the uniform strain being exact.
+  const double kn = 2.0, ks = 0.6, a = 2 * std::sqrt(2.0);
+  Packing p;
+  p.cell = Vec3::Constant(3 * a);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < 3; ++k)
+        for (const Vec3 b : {Vec3(0.25, 0.25, 0.25), Vec3(0.75, 0.75, 0.25), Vec3(0.75, 0.25, 0.75),
+                             Vec3(0.25, 0.75, 0.75)}) {
+          p.x.push_back((Vec3(i, j, k) + b) * a);
+          p.r.push_back(1.0);
+        }
+  const HomogenizationResult r = run_power(p, kn, ks);
+  Mat6 expect = Mat6::Zero();
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) expect(i, j) = i == j ? (kn + ks) / 2 : (kn - ks) / 4;
+    expect(3 + i, 3 + i) = (kn + ks) / 4;
+  }
+  EXPECT_LT(rel(r.D, expect), 1e-10) << "D_e =\n" << r.D;
 }
 
 TEST(PowerGeometry, SoftShearStaysBelowTheAffineBound) {
