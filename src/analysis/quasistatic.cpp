@@ -31,10 +31,12 @@ QuasiStaticSolver::QuasiStaticSolver(const Model& model, QuasiStaticSettings set
     if (model_.control_node >= model_.node_begin[r] && model_.control_node < model_.node_begin[r + 1])
       control_owner_ = r;
 
-  Kg_ = assembler_->create_reassembled_matrix();
-  // The consistent tangent of a damaged, plastic link is not symmetric.
-  LF_PETSC(MatSetOption(Kg_, MAT_SYMMETRY_ETERNAL, PETSC_FALSE));
-  LF_PETSC(MatSetOption(Kg_, MAT_SYMMETRIC, PETSC_FALSE));
+  Kg_ = assembler_->create_matrix();
+  // Mᵀ K M, reassembled at every Jacobian; the consistent tangent of a
+  // damaged, plastic link is not symmetric.
+  Kr_ = assembler_->create_reassembled_matrix();
+  LF_PETSC(MatSetOption(Kr_, MAT_SYMMETRY_ETERNAL, PETSC_FALSE));
+  LF_PETSC(MatSetOption(Kr_, MAT_SYMMETRIC, PETSC_FALSE));
   x_ = assembler_->create_vector();
   xc_ = assembler_->create_vector();
   xp_ = assembler_->create_vector();
@@ -64,7 +66,7 @@ QuasiStaticSolver::QuasiStaticSolver(const Model& model, QuasiStaticSettings set
   }
 
   build_frame_map();
-  LF_PETSC(MatPtAP(Kg_, M_, MAT_INITIAL_MATRIX, 1.0, Kr_.out()));
+  assembler_->assemble(u_, nullptr, Kr_, TangentKind::Elastic);  // M = I here
   LF_PETSC(MatDuplicate(Kr_, MAT_COPY_VALUES, J_.out()));
   LF_PETSC(MatDuplicate(Kr_, MAT_COPY_VALUES, P_.out()));
   for (Mat A : {J_.get(), P_.get()}) {

@@ -84,6 +84,7 @@ void QuasiStaticSolver::set_frame(const LoadFrame& f) {
   }
   LF_PETSC(MatAssemblyBegin(M_, MAT_FINAL_ASSEMBLY));
   LF_PETSC(MatAssemblyEnd(M_, MAT_FINAL_ASSEMBLY));
+  assembler_->set_control_map(f.R);
   // Prescribed rows: the pinned translations and the driven frame strain(s).
   std::vector<int> driven;
   if (f.driven < 0) driven = {0, 1, 2, 3, 4, 5};
@@ -145,9 +146,7 @@ std::string QuasiStaticSolver::nonfinite_residual(Vec x, Vec F) {
 void QuasiStaticSolver::jacobian(Vec x, Mat J, Mat P) {
   LF_PETSC(MatMult(M_, x, work_));
   const double t0 = MPI_Wtime();
-  assembler_->assemble(work_, nullptr, Kg_, evaluation());
-  Mat kr = Kr_.get();
-  LF_PETSC(MatPtAP(Kg_, M_, MAT_REUSE_MATRIX, 1.0, &kr));
+  assembler_->assemble(work_, nullptr, Kr_, evaluation());  // Mᵀ K M (set_frame())
   LF_PETSC(MatCopy(Kr_, J, SAME_NONZERO_PATTERN));
   LF_PETSC(MatZeroRowsColumns(J, PetscInt(rows_.size()), rows_.data(), diag_, nullptr, nullptr));
   if (dissipation_) {

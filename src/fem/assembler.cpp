@@ -136,6 +136,13 @@ ElemVec Assembler::element_dofs(size_t e) const {
 
 namespace {
 
+/// ke ← Tᵀ ke T with T = blockdiag(I₁₂, R): the control node's rows and columns.
+void apply_control_map(ElemMat& ke, const Eigen::Matrix<double, 6, 6>& R) {
+  ke.topRightCorner<12, 6>() = (ke.topRightCorner<12, 6>() * R).eval();
+  ke.bottomLeftCorner<6, 12>() = (R.transpose() * ke.bottomLeftCorner<6, 12>()).eval();
+  ke.bottomRightCorner<6, 6>() = (R.transpose() * ke.bottomRightCorner<6, 6>() * R).eval();
+}
+
 bool evaluate(const ModelLink& l, const Evaluation& how, const Vec3& eps, const HistoryStore& h, size_t e,
               double* trial, Vec3& sigma, Mat3& D) {
   return how.extrapolated
@@ -192,8 +199,9 @@ bool Assembler::assemble(Vec u, Vec f_int, Mat K, const Evaluation& how, Couplin
       LF_PETSC(VecSetValuesBlocked(f_int, nn, idx, f.data(), ADD_VALUES));
     }
     if (coo) {
-      const ElemMat ke = l.element->stiffness(D);
+      ElemMat ke = l.element->stiffness(D);
       const int m = kDofsPerNode * matrix_nodes(*l.element, coupling);
+      if (m == 18 && !control_map_.isIdentity(0)) apply_control_map(ke, control_map_);
       for (int r = 0; r < m; ++r)
         for (int c = 0; c < m; ++c) coo_values_[at++] = ke(r, c);
     } else if (K) {

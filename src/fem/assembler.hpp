@@ -53,6 +53,10 @@ class Assembler {
   /// the sparsity pattern (about 8 bytes per element-matrix entry kept). One
   /// such matrix per assembler; assemble() recognises it.
   PetscMat create_reassembled_matrix(Coupling coupling = Coupling::Full);
+  /// The reassembled matrix then receives Mᵀ K M, M = blockdiag(I, …, I, R)
+  /// with R acting on the control node's six DOFs (the load frame of the
+  /// quasi-static analysis: unknowns ε′ with E = R ε′); R = I at the start.
+  void set_control_map(const Eigen::Matrix<double, 6, 6>& R) { control_map_ = R; }
 
   /// f_int(u) and/or K(u) (either may be null). Material evaluations read the
   /// committed history and write the trial one. Returns false if a material
@@ -90,6 +94,7 @@ class Assembler {
   Mat coo_matrix_ = nullptr;
   Coupling coo_coupling_ = Coupling::Full;
   std::vector<PetscScalar> coo_values_;
+  Eigen::Matrix<double, 6, 6> control_map_ = Eigen::Matrix<double, 6, 6>::Identity();
 
  public:
   ~Assembler();

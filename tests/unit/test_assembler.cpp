@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <petscmat.h>
 
+#include <cmath>
 #include <string>
 
 #include "fem/assembler.hpp"
@@ -76,4 +77,37 @@ TEST(Assembler, OneReassembledMatrixPerAssembler) {
   Assembler a(m, history);
   PetscMat K = a.create_reassembled_matrix();
   EXPECT_THROW(a.create_reassembled_matrix(), std::logic_error);
+}
+
+TEST(Assembler, ControlMapGivesTheProductWithTheFrameMap) {
+  // Mᵀ K M with M = blockdiag(I, R), R a general (nonsymmetric) 6 × 6 map,
+  // against PETSc's own triple product of the plain matrix with M.
+  const Model m = damage_model();
+  HistoryStore history(m);
+  Assembler a(m, history);
+  PetscVec u = a.create_vector();
+  LF_PETSC(VecSet(u, 2e-4));
+  Eigen::Matrix<double, 6, 6> R;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) R(i, j) = (i == j ? 1.0 : 0.0) + 0.1 * std::sin(1.0 + i + 7.0 * j);
+  PetscMat K = a.create_matrix();
+  PetscMat Kr = a.create_reassembled_matrix();
+  a.set_control_map(R);
+  ASSERT_TRUE(a.assemble(u, nullptr, K, TangentKind::Consistent));
+  ASSERT_TRUE(a.assemble(u, nullptr, Kr, TangentKind::Consistent));
+
+  PetscInt n = 0;
+  LF_PETSC(MatGetSize(K, &n, nullptr));
+  const PetscInt e0 = kDofsPerNode * PetscInt(m.control_node);
+  PetscMat M;
+  LF_PETSC(MatCreateSeqAIJ(PETSC_COMM_SELF, n, n, 6, nullptr, M.out()));
+  for (PetscInt r = 0; r < e0; ++r) LF_PETSC(MatSetValue(M, r, r, 1.0, INSERT_VALUES));
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) LF_PETSC(MatSetValue(M, e0 + i, e0 + j, R(i, j), INSERT_VALUES));
+  LF_PETSC(MatAssemblyBegin(M, MAT_FINAL_ASSEMBLY));
+  LF_PETSC(MatAssemblyEnd(M, MAT_FINAL_ASSEMBLY));
+  PetscMat product;
+  LF_PETSC(MatPtAP(K, M, MAT_INITIAL_MATRIX, 1.0, product.out()));
+  EXPECT_LT(relative_difference(Kr, product), 1e-14);
+  EXPECT_GT(relative_difference(K, product), 1e-3);  // the map does act
 }
