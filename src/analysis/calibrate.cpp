@@ -51,8 +51,9 @@ Model model_for(const CalibrateOptions& o, int k, double ratio, MPI_Comm comm) {
   src.cache_dir = o.cache_dir;
   src.threads = o.threads;
   const StudyPacking p = obtain_packing(src, comm);
-  if (auto why = too_small_for_ratio(p, ratio)) throw InputError("calibrate: " + *why);
-  return build_model(elastic_model_input(p.packing, ratio, 1.0, 1.0, "generated"), comm);
+  const bool power = o.geometry == "power";
+  if (auto why = too_small_for_ratio(p, ratio); why && !power) throw InputError("calibrate: " + *why);
+  return build_model(elastic_model_input(p.packing, ratio, 1.0, 1.0, "generated", o.geometry), comm);
 }
 
 /// (26) solved for k_S/k_N: the starting guess of the root find.
@@ -79,7 +80,10 @@ CalibrationResult calibrate(const CalibrateOptions& o, MPI_Comm comm) {
                          "the particle model reaches nu -> -1 only as k_S/k_N -> infinity and at most about 0.34 "
                          "(I_R near 1, k_S -> 0)",
                          o.nu));
-  if (!(o.ratio >= 1.0)) throw InputError("calibrate: --ratio must be >= 1");
+  if (o.geometry != "sphere" && o.geometry != "power")
+    throw InputError("calibrate: --geometry expects 'sphere' or 'power', got '" + o.geometry + "'");
+  const bool power = o.geometry == "power";
+  if (!power && !(o.ratio >= 1.0)) throw InputError("calibrate: --ratio must be >= 1");
   if (o.seeds < 1) throw InputError("calibrate: --seeds must be >= 1");
   if (!o.packing_files.empty() && (int(o.packing_files.size()) != o.seeds || o.check_packing.empty()))
     throw InputError("calibrate: with packing files, give one per seed and a check packing");
@@ -123,7 +127,11 @@ CalibrationResult calibrate(const CalibrateOptions& o, MPI_Comm comm) {
   if (b == x_hi) res.nu_min = sb.nu;
   if (fa * fb > 0) {
     res.reachable = false;
-    if (fb < 0) {  // even the smallest k_S/k_N gives a lower ν than the target
+    if (fb < 0 && power) {
+      res.message = fmt("nu = %g is above what geometry power reaches: nu <= %.4f (at k_S/k_N = %g, the smallest "
+                        "searched); geometry sphere with an interaction ratio near 1 reaches about 0.34",
+                        o.nu, sb.nu, o.ksr_min);
+    } else if (fb < 0) {  // even the smallest k_S/k_N gives a lower ν than the target
       res.message = fmt("nu = %g is above what the model reaches at I_R = %g: nu <= %.4f (at k_S/k_N = %g, ", o.nu,
                         o.ratio, sb.nu, o.ksr_min) +
                     std::string("the smallest searched). Smaller interaction ratios reach higher nu "
@@ -143,8 +151,10 @@ CalibrationResult calibrate(const CalibrateOptions& o, MPI_Comm comm) {
       res.message += res.suggested_ratio ? fmt(" try --ratio %g.", *res.suggested_ratio)
                                          : std::string(" no I_R >= 1.05 reaches it.");
     } else {
-      res.message = fmt("nu = %g is below what the model reaches at I_R = %g with k_S/k_N <= %g: nu >= %.4f. ", o.nu,
-                        o.ratio, o.ksr_max, sb.nu) +
+      res.message = (power ? fmt("nu = %g is below what geometry power reaches with k_S/k_N <= %g: nu >= %.4f. ", o.nu,
+                                 o.ksr_max, sb.nu)
+                           : fmt("nu = %g is below what the model reaches at I_R = %g with k_S/k_N <= %g: nu >= %.4f. ",
+                                 o.nu, o.ratio, o.ksr_max, sb.nu)) +
                     fmt("nu tends to -1 only as k_S/k_N -> infinity, for every I_R (26); this target needs "
                         "k_S/k_N beyond %g.",
                         o.ksr_max);

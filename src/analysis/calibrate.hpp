@@ -17,7 +17,8 @@ namespace linkfem {
 struct CalibrateOptions {
   double E = 0;                   ///< target Young's modulus (any stress unit; k_N comes out in it)
   double nu = 0;                  ///< target Poisson's ratio
-  double ratio = 1.3;             ///< interaction ratio I_R
+  double ratio = 1.3;             ///< interaction ratio I_R (geometry sphere)
+  std::string geometry = "sphere";  ///< facets: "sphere" or "power" (docs/packing.md, "Facet geometry")
   std::int64_t n = 400;           ///< particles per packing
   int seeds = 3;                  ///< packings averaged (seeds first_seed … first_seed + seeds − 1)
   std::uint64_t first_seed = 1;

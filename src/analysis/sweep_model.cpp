@@ -71,7 +71,8 @@ StudyPacking obtain_packing(const PackingSource& src, MPI_Comm comm, bool* gener
   return sp;
 }
 
-ModelInput elastic_model_input(const Packing& p, double ratio, double kn, double ks, const std::string& source) {
+ModelInput elastic_model_input(const Packing& p, double ratio, double kn, double ks, const std::string& source,
+                               const std::string& geometry) {
   ModelInput in;
   in.deck_path = source;
   in.analysis = "homogenization";
@@ -80,6 +81,7 @@ ModelInput elastic_model_input(const Packing& p, double ratio, double kn, double
   LinksRule rule;
   rule.ratio = ratio;
   rule.material = 1;
+  rule.geometry = geometry;
   in.links_rule = rule;
   MaterialInput mat;
   mat.id = 1;

@@ -51,7 +51,8 @@ StudyPacking obtain_packing(const PackingSource& src, MPI_Comm comm, bool* gener
 
 /// Model input for elastic homogenization: links by the rule L ≤ 2·I_R·R
 /// (default facet area π R², (1)), material 1 = LinkElastic(kn, ks) (12)–(13).
-ModelInput elastic_model_input(const Packing& p, double ratio, double kn, double ks, const std::string& source);
+ModelInput elastic_model_input(const Packing& p, double ratio, double kn, double ks, const std::string& source,
+                               const std::string& geometry = "sphere");
 
 /// Smallest cell side needed for I_R: the link search refuses 2·I_R·r_max ≥ min C.
 /// Returns an explanation when `p` is too small for `ratio`, else nullopt.

@@ -30,14 +30,17 @@ CommandSpec calibrate_spec(CalibrateCommandLine& cl) {
   auto& o = cl.o;
   const CalibrateOptions d;
   return {"calibrate",
-          "linkfem calibrate --E E --nu NU --ratio I_R [--n N] [--seeds K] [options]",
+          "linkfem calibrate --E E --nu NU (--ratio I_R | --geometry power) [--n N] [--seeds K] [options]",
           "k_N and k_S that give a target E and nu (docs/homogenization.md, \"Calibration\").",
           {{"--E", "E", "required", "target Young's modulus (k_N and k_S come out in its unit)",
             [&cl](const std::string& v) { cl.o.E = parse_double("--E", v), cl.have_E = true; }},
            {"--nu", "NU", "required", "target Poisson's ratio",
             [&cl](const std::string& v) { cl.o.nu = parse_double("--nu", v), cl.have_nu = true; }},
-           {"--ratio", "I_R", "required", "interaction ratio (links where L <= 2 I_R R)",
+           {"--ratio", "I_R", "required with sphere", "interaction ratio (links where L <= 2 I_R R)",
             [&cl](const std::string& v) { cl.o.ratio = parse_double("--ratio", v), cl.have_ratio = true; }},
+           {"--geometry", "G", "sphere",
+            "facets: sphere (links where L <= 2 I_R R) or power (the faces of the power diagram; no --ratio)",
+            [&o](const std::string& v) { o.geometry = v; }},
            {"--n", "N", default_number(double(d.n)), "particles per packing",
             [&o](const std::string& v) { o.n = parse_integer("--n", v); }},
            {"--seeds", "K", default_number(d.seeds), "packings averaged, seeds S..S+K-1; the next seed checks the result",
@@ -69,7 +72,9 @@ void print_json(const CalibrateOptions& o, const CalibrationResult& r) {
   j.begin_object();
   j.value("ok", r.reachable);
   j.begin_object("target").value("E", o.E).value("nu", o.nu).end_object();
-  j.value("ratio", o.ratio).value("n", long(o.n)).value("seeds", long(o.seeds));
+  j.value("geometry", o.geometry);
+  if (o.geometry == "sphere") j.value("ratio", o.ratio);
+  j.value("n", long(o.n)).value("seeds", long(o.seeds));
   j.value("first_seed", long(o.first_seed));
   if (r.reachable) {
     j.value("kn", r.kn).value("ks", r.ks).value("ks_over_kn", r.ksr).value("E_over_kn", r.E_over_kn);
@@ -89,7 +94,8 @@ void print_json(const CalibrateOptions& o, const CalibrationResult& r) {
 }
 
 void print_text(const CalibrateOptions& o, const CalibrationResult& r) {
-  std::printf("LinkFEM %s - calibration of k_N, k_S (I_R = %g, N = %lld, %d seeds)\n", LINKFEM_VERSION, o.ratio,
+  const std::string links = o.geometry == "power" ? std::string("geometry power") : "I_R = " + default_number(o.ratio);
+  std::printf("LinkFEM %s - calibration of k_N, k_S (%s, N = %lld, %d seeds)\n", LINKFEM_VERSION, links.c_str(),
               (long long)r.n, o.seeds);
   std::printf("  target          E = %.6g, nu = %.6g\n", o.E, o.nu);
   std::printf("  k_S/k_N         %.6g  (%d values evaluated)\n", r.ksr, r.evaluations);
@@ -119,8 +125,10 @@ int calibrate_command(int argc, char** argv) {
     parse_command_line(calibrate_spec(cl), argc, argv);
     CalibrateOptions& o = cl.o;
     const bool json = cl.json, quiet = cl.quiet;
-    if (!cl.have_E || !cl.have_nu || !cl.have_ratio)
-      throw InputError("calibrate: --E, --nu and --ratio are required");
+    if (o.geometry == "power" && cl.have_ratio)
+      throw InputError("calibrate: --ratio does not apply to --geometry power (the links are the power diagram's faces)");
+    if (!cl.have_E || !cl.have_nu || (!cl.have_ratio && o.geometry != "power"))
+      throw InputError("calibrate: --E, --nu and --ratio (or --geometry power) are required");
     PetscBool set = PETSC_FALSE;
     PetscOptionsHasName(nullptr, nullptr, opts::count_modes.name, &set);
     if (!set) PetscOptionsSetValue(nullptr, opts::count_modes.name, "false");

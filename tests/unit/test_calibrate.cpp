@@ -107,3 +107,26 @@ TEST(Calibrate, ImpossibleTargetsAreInputErrors) {
   // I_R = 5 needs a cell wider than 10 R; these packings have C ≈ 8.7 R.
   EXPECT_THROW(calibrate(options(30e9, 0.2, 5.0), PETSC_COMM_WORLD), InputError);
 }
+
+TEST(Calibrate, PowerGeometryTargetNuZeroIsEqualStiffnesses) {
+  // With power facets ν = 0 exactly at k_S = k_N, with E = k_N, on any packing
+  // (docs/derivations.md, "Power diagram"): the root must land there, and k_N
+  // must equal the target E.
+  CalibrateOptions o = options(30e9, 0.0, 1.3);
+  o.geometry = "power";
+  o.nu_tol = 1e-8;
+  const CalibrationResult r = calibrate(o, PETSC_COMM_WORLD);
+  ASSERT_TRUE(r.reachable) << r.message;
+  EXPECT_NEAR(r.ksr, 1.0, 1e-5);
+  EXPECT_NEAR(r.kn, 30e9, 1e-5 * 30e9);
+  EXPECT_NEAR(r.E_over_kn, 1.0, 1e-6);
+  EXPECT_LT(r.E_std, 1e-6 * 30e9);  // no scatter between packings at the exact point
+  EXPECT_NEAR(r.check.E, 30e9, 1e-5 * 30e9);
+  EXPECT_NEAR(r.check.nu, 0.0, 1e-6);
+}
+
+TEST(Calibrate, UnknownGeometryIsAnInputError) {
+  CalibrateOptions o = options(30e9, 0.2, 1.3);
+  o.geometry = "voronoi";
+  EXPECT_THROW(calibrate(o, PETSC_COMM_WORLD), InputError);
+}
