@@ -56,6 +56,16 @@ TEST(PackingIo, ReadsYadeTextExport) {
                Eigen::Vector3d(3, 3, 3));
 }
 
+TEST(PackingIo, YadeExportKeepsUnequalRadiiAsWritten) {
+  // A polydisperse YADE export: every radius read bit for bit (the reader
+  // neither rounds nor equalises them; the link model warns about them later).
+  const std::string text = "#format x_y_z_r\n0.5 0.5 0.5 0.2\n1.5 1.5 1.5 0.35\n2.5 0.5 1.5 0.12345678901234567\n";
+  const Packing p = parse_packing(text, "yade.txt", Eigen::Vector3d(3, 3, 3));
+  ASSERT_EQ(p.size(), 3u);
+  EXPECT_EQ(p.r, (std::vector<double>{0.2, 0.35, 0.12345678901234567}));
+  EXPECT_NEAR(p.packing_fraction(), 4 * M_PI / 3 * (0.008 + 0.042875 + std::pow(0.12345678901234567, 3)) / 27, 1e-16);
+}
+
 TEST(PackingIo, ReadsTheStudysPackingFile) {
   const Packing p = read_packing(std::string(LINKFEM_TEST_DATA) + "/yade_N100_s1.txt");
   ASSERT_EQ(p.size(), 100u);
