@@ -37,16 +37,12 @@ bool positive_shift(const Eigen::Vector3i& s) {
   return s[0] > 0 || (s[0] == 0 && (s[1] > 0 || (s[1] == 0 && s[2] > 0)));
 }
 
-}  // namespace
-
-PowerDiagram power_diagram(const Packing& p) {
+/// The diagram with nb[k] blocks of Voro++'s container along axis k.
+PowerDiagram compute(const Packing& p, const int nb[3]) {
   const int n = static_cast<int>(p.size());
   PowerDiagram d;
   d.volume.assign(p.size(), 0.0);
-  if (n == 0) return d;
-  // About 5 particles per block (Voro++'s advice for its search).
-  const int nb = std::max(1, static_cast<int>(std::round(std::cbrt(n / 5.0))));
-  voro::container_periodic_poly con(p.cell[0], 0, p.cell[1], 0, 0, p.cell[2], nb, nb, nb, 8);
+  voro::container_periodic_poly con(p.cell[0], 0, p.cell[1], 0, 0, p.cell[2], nb[0], nb[1], nb[2], 8);
   for (int i = 0; i < n; ++i) con.put(i, p.x[i][0], p.x[i][1], p.x[i][2], p.r[i]);
   // Cells in particle order (the loop visits them by block).
   struct Cell {
@@ -81,6 +77,14 @@ PowerDiagram power_diagram(const Packing& p) {
       const int j = k.nbr[f];
       if (j < i || j < 0) continue;  // the face is taken from its lower particle
       const Eigen::Vector3d normal(k.normal[3 * f], k.normal[3 * f + 1], k.normal[3 * f + 2]);
+      // Voro++ gives no normal (zero) for a face below its tolerance: such a
+      // sliver (seen at N = 1e5: area 1e-13 r²) carries no stiffness; leave it out.
+      if (normal.squaredNorm() < 0.25) {
+        if (k.area[f] > 1e-9 * p.r[i] * p.r[i])
+          throw InputError("geometry power: the face of particles " + std::to_string(i) + " and " + std::to_string(j) +
+                           " has an area of " + std::to_string(k.area[f]) + " but no normal");
+        continue;
+      }
       // The image of j that lies along the outward normal: the face of a power
       // diagram is normal to the line of centres.
       Eigen::Vector3i best{0, 0, 0};
@@ -95,7 +99,9 @@ PowerDiagram power_diagram(const Packing& p) {
             const double cs = br.dot(normal) / len;
             if (cs > best_cos + 1e-12 || (cs > best_cos - 1e-12 && len < best_len)) best = s, best_cos = cs, best_len = len;
           }
-      if (!(best_cos > 1 - 1e-8))
+      // Two images of j lie at least a cell side apart, in far apart directions;
+      // the tolerance only absorbs the rounding of small faces' normals.
+      if (!(best_cos > 1 - 1e-4))
         throw InputError("geometry power: a face of particle " + std::to_string(i) + " matches no periodic image of "
                          "particle " + std::to_string(j) + " (cos " + std::to_string(best_cos) + ")");
       if (j == i && !positive_shift(best)) continue;  // a particle's face with its own image: once
@@ -110,6 +116,47 @@ PowerDiagram power_diagram(const Packing& p) {
     }
   }
   return d;
+}
+
+/// The identities every tessellation of the cell meets (docs/derivations.md,
+/// "Power diagram"): the cells fill the cell and each one closes.
+bool consistent(const Packing& p, const PowerDiagram& d) {
+  double v = 0;
+  for (double vi : d.volume) v += vi;
+  if (!(std::abs(v - p.volume()) <= 1e-10 * p.volume())) return false;
+  std::vector<Eigen::Vector3d> an(p.size(), Eigen::Vector3d::Zero());
+  std::vector<double> a(p.size(), 0.0);
+  for (const PowerFace& f : d.faces) {
+    const Eigen::Vector3d n = f.branch.normalized();
+    an[f.i] += f.area * n, an[f.j] -= f.area * n;
+    a[f.i] += f.area, a[f.j] += f.area;
+  }
+  for (size_t i = 0; i < p.size(); ++i)
+    if (!(an[i].norm() <= 1e-9 * a[i])) return false;
+  return true;
+}
+
+}  // namespace
+
+PowerDiagram power_diagram(const Packing& p) {
+  if (p.size() == 0) return {};
+  // About 5 particles per block (Voro++'s advice for its search), but blocks
+  // of at least two largest diameters: with smaller ones Voro++ 0.4.6's
+  // periodic radical cells were now and then wrong (a cell lost, or the volumes
+  // off by 1e-7, at N = 1e5 with a size ratio 4). Each result is checked;
+  // a failed check is retried with blocks twice as large.
+  const double rmax = *std::max_element(p.r.begin(), p.r.end());
+  const int by_count = std::max(1, static_cast<int>(std::round(std::cbrt(p.size() / 5.0))));
+  int nb[3];
+  for (int k = 0; k < 3; ++k) nb[k] = std::clamp(static_cast<int>(std::floor(p.cell[k] / (4 * rmax))), 1, by_count);
+  for (;;) {
+    PowerDiagram d = compute(p, nb);
+    if (consistent(p, d)) return d;
+    if (nb[0] == 1 && nb[1] == 1 && nb[2] == 1)
+      throw InputError("geometry power: the power diagram of the packing does not tile the periodic cell (its cells' "
+                       "volumes or faces do not add up); the packing may be degenerate");
+    for (int& b : nb) b = std::max(1, b / 2);
+  }
 }
 
 }  // namespace linkfem
