@@ -219,12 +219,17 @@ void QuasiStaticSolver::set_tolerances(const std::vector<LoadSegment>& segments)
   const double f_scale = kmax * area * (emax > 0 ? emax : 1.0);
   LF_PETSC(SNESSetTolerances(snes_, 1e-10 * f_scale, 1e-9, 1e-14, 25, 100000));
   {
-    // The linear solve stops well below the Newton tolerance in absolute
-    // terms too: a Newton iteration that starts just above it would otherwise
-    // ask the Krylov solver for 1e-10 of an already tiny residual, below rounding.
+    // The linear solve stops below the Newton tolerance in absolute terms
+    // too: a Newton iteration that starts just above it would otherwise ask
+    // the Krylov solver for 1e-10 of an already tiny residual, below rounding.
+    // IMPL-EX's step problem is linear between contact switches, so its
+    // residual after the update is the linear one: 0.3 of the Newton
+    // tolerance ends it; the implicit Newton keeps a margin for its
+    // quadratic term.
     KSP ksp;
     LF_PETSC(SNESGetKSP(snes_, &ksp));
-    LF_PETSC(KSPSetTolerances(ksp, PETSC_DEFAULT, 1e-2 * 1e-10 * f_scale, PETSC_DEFAULT, PETSC_DEFAULT));
+    const double below = implex_ ? 0.3 : 1e-2;
+    LF_PETSC(KSPSetTolerances(ksp, PETSC_DEFAULT, below * 1e-10 * f_scale, PETSC_DEFAULT, PETSC_DEFAULT));
   }
   LF_PETSC(SNESSetFromOptions(snes_));
   // The line search and iteration limit chosen (in code or by options), put

@@ -43,9 +43,9 @@ QS_BASELINE = 22
 QS_ELASTIC_STEPS = 4  # the first link reaches eps0 = 1e-4 after step 5 at 2e-5 per step
 # IMPL-EX, the first 40 steps (through the peak, cut there, to 0.92 of it),
 # measured: 126 Newton iterations (with the corrections at the steps' loads
-# that implex_tolerance 1e-3 asks for), 3 355 CG iterations and the
+# that implex_tolerance 1e-3 asks for), 3 021 CG iterations and the
 # preconditioner set-ups printed in the summary (kept across steps).
-IMPLEX_STEPS, IMPLEX_BASELINE = 40, {"snes_its": 126, "ksp_its": 3355, "pc_setups": 1}
+IMPLEX_STEPS, IMPLEX_BASELINE = 40, {"snes_its": 126, "ksp_its": 3021, "pc_setups": 1}
 
 
 
