@@ -261,6 +261,7 @@ void QuasiStaticSolver::use_control(bool dissipation) {
 
 void QuasiStaticSolver::predict(const StepPlan& plan, const StepController& ctl) {
   const StepResult& last = ctl.last();
+  const double ratio = implex_ ? extrapolation_ratio(last, int(ctl.progress().segment + 1), plan.increment) : 0.0;
   LF_PETSC(VecCopy(xc_, x_));
   if (plan.dissipation) {
     // The constraint on the committed pair (ε'_k, S'_k).
@@ -285,16 +286,13 @@ void QuasiStaticSolver::predict(const StepPlan& plan, const StepController& ctl)
     // the peak the cell opens its cracks, which the affine field does not
     // (its links then start on the wrong side of the contact switch of (20)).
     // Its step problem is convex, so the predictor moves only the start.
-    const double s = implex_ && last.increment != 0
-                         ? extrapolation_ratio(last, int(ctl.progress().segment + 1), plan.increment)
-                         : 0.0;
-    if (s > 0) LF_PETSC(VecAXPBYPCZ(x_, -s, 1.0 + s, 0.0, xp_, xc_));
+    if (ratio > 0 && last.increment != 0) LF_PETSC(VecAXPBYPCZ(x_, -ratio, 1.0 + ratio, 0.0, xp_, xc_));
     const Vec6 before = control_values(x_);
     set_control_values(x_, plan.target, plan.prescribed);
     add_affine_field(model_, x_, frame_.R * (control_values(x_) - before));
   }
   LF_PETSC(VecCopy(x_, xbar_));
-  if (implex_) implex_ratio_ = extrapolation_ratio(last, int(ctl.progress().segment + 1), plan.increment);
+  if (implex_) implex_ratio_ = ratio;
   // The free frame-stress rows (V × stress) to 1e-9 of the stress level,
   // which is at most the peak: never more than 1e-9 of the final peak.
   free_tolerance_ = kFreeStressTolerance * model_.volume *

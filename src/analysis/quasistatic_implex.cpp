@@ -71,11 +71,12 @@ bool QuasiStaticSolver::relax(long step, double peak, int max_solves, StepResult
     // At the contraction seen, the corrections left would not reach the
     // tolerance (e ρ^m ≤ tol (1 − ρ)): the step is cut now, not after them all.
     // Not contracting after three: cut as well.
-    if (k >= 2 && max_solves < kMaxRelaxations &&
-        (rho < 1 ? k + std::log(settings_.implex_tolerance * (1 - rho) / e) / std::log(std::max(rho, 1e-300)) >
-                       max_solves
-                 : k >= 3))
-      break;
+    if (k >= 2 && max_solves < kMaxRelaxations) {
+      const double tol = settings_.implex_tolerance;
+      const bool hopeless = rho >= 1 ? k >= 3
+                                     : k + std::log(tol * (1 - rho) / e) / std::log(std::max(rho, 1e-300)) > max_solves;
+      if (hopeless) break;
+    }
   }
   implex_ratio_ = ratio;
   // At the smallest step the corrections can cycle (a link switching between

@@ -44,8 +44,7 @@ Model damage_model() {
 TEST(Assembler, ReassembledMatrixEqualsTheEntryByEntryOne) {
   const Model m = damage_model();
   HistoryStore history(m);
-  Assembler a(m, history);
-  PetscVec u = a.create_vector();
+  PetscVec u = Assembler(m, history).create_vector();
   PetscRandom rnd;
   LF_PETSC(PetscRandomCreate(PETSC_COMM_WORLD, &rnd));
   LF_PETSC(PetscRandomSetInterval(rnd, -1e-3, 1e-3));
@@ -62,12 +61,10 @@ TEST(Assembler, ReassembledMatrixEqualsTheEntryByEntryOne) {
       ASSERT_TRUE(fresh.assemble(u, nullptr, K, TangentKind::Consistent, c));
     ASSERT_TRUE(fresh.assemble(u, nullptr, reference, TangentKind::Consistent, c));
     EXPECT_LT(relative_difference(K, reference), 1e-15) << (c == Coupling::Full ? "full" : "particles only");
-    PetscInt nk = 0, nr = 0;
     MatInfo ik, ir;
     LF_PETSC(MatGetInfo(K, MAT_GLOBAL_SUM, &ik));
     LF_PETSC(MatGetInfo(reference, MAT_GLOBAL_SUM, &ir));
-    nk = PetscInt(ik.nz_used), nr = PetscInt(ir.nz_used);
-    EXPECT_EQ(nk, nr);
+    EXPECT_EQ(ik.nz_used, ir.nz_used);
   }
 }
 
